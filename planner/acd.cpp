@@ -33,6 +33,8 @@ constexpr double kConvexTolRel = 1e-9;
 constexpr double kCoveredShare = 0.99;
 // Notches whose concavity is within this fraction of the worst are cut candidates together.
 constexpr double kNotchTie = 0.05;
+// Two candidate planes are the same when their unit normals differ by less than this (squared).
+constexpr double kSamePlaneNormal2 = 1e-18;
 // A part thinner than this fraction of the object's diagonal (volume over cap area) is a sliver.
 constexpr double kSliverThickness = 0.05;
 
@@ -390,6 +392,19 @@ std::vector<CutPlane> NotchPlanes(const TriangleMesh& m, const Notch& notch, int
   return planes;
 }
 
+// Mean and principal axes (eigenvectors of the covariance, ascending eigenvalue) of the vertices.
+void PrincipalAxes(const TriangleMesh& mesh, Vec3* mean_out, std::vector<Vec3>* axes) {
+  Vec3 mean = Vec3::Zero();
+  for (const auto& v : mesh.vertices) mean += v;
+  mean /= static_cast<double>(mesh.vertices.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& v : mesh.vertices) cov += (v - mean) * (v - mean).transpose();
+  *mean_out = mean;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  axes->clear();
+  for (int k = 0; k < 3; ++k) axes->push_back(es.eigenvectors().col(k).normalized());
+}
+
 std::string Describe(const Notch& n) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "notch (%d,%d) at [%.6g, %.6g, %.6g]", n.v0, n.v1, n.p_OM_O.x(), n.p_OM_O.y(), n.p_OM_O.z());
@@ -439,6 +454,14 @@ const char* ConcavityMeasureName(ConcavityMeasure m) {
   switch (m) {
     case ConcavityMeasure::kBridgeDistance: return "bridge-distance";
     case ConcavityMeasure::kHullDepth: return "hull-depth";
+  }
+  return "unknown";
+}
+
+const char* CutFamilyName(CutFamily f) {
+  switch (f) {
+    case CutFamily::kNotch: return "notch";
+    case CutFamily::kAxes: return "axes";
   }
   return "unknown";
 }
@@ -706,18 +729,10 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
   std::optional<PlaneSplit> fallback;  // the best cut that leaves a tiny part, if nothing better
   CutPlane fallback_plane;
   // Principal axes of the component's vertices: cuts across a part's main directions.
-  std::vector<Vec3> axes;
-  Vec3 centroid = Vec3::Zero();
-  {
-    Vec3 mean = Vec3::Zero();
-    for (const auto& v : mesh.vertices) mean += v;
-    mean /= static_cast<double>(mesh.vertices.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& v : mesh.vertices) cov += (v - mean) * (v - mean).transpose();
-    centroid = mean;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-    for (int k = 0; k < 3; ++k) axes.push_back(es.eigenvectors().col(k).normalized());
-  }
+  std::vector<Vec3> axes, object_axes;
+  Vec3 centroid = Vec3::Zero(), object_centroid = Vec3::Zero();
+  PrincipalAxes(mesh, &centroid, &axes);
+  if (params.family == CutFamily::kAxes) PrincipalAxes(d->nodes[0].mesh_O, &object_centroid, &object_axes);
   // Groups of notches to cut through, tried in order: first every notch whose concavity ties
   // with the worst (within kNotchTie: on a triangulated ring the worst "notch" is often a
   // diagonal, its ring edges tie with it), then each notch alone, then each with the
@@ -739,22 +754,50 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
     std::vector<Candidate> cands;
     for (const Notch* np : group) {
       const Notch& notch = *np;
-      auto planes = NotchPlanes(mesh, notch, params.planes_per_notch, axes, &centroid);
+      std::vector<CutPlane> planes;
+      if (params.family == CutFamily::kNotch) planes = NotchPlanes(mesh, notch, params.planes_per_notch, axes, &centroid);
       if (with_axes) for (const Vec3& a : axes) planes.push_back({a, a.dot(notch.p_OM_O)});
+      if (params.family == CutFamily::kAxes) {
+        // Planes through the notch built from the principal axes of the component and of the
+        // whole object: normal to an axis, containing an axis and the edge, and containing the
+        // axis line through the centroid (a meridian plane of a body of revolution).
+        const Vec3 t = (mesh.vertices[notch.v1] - mesh.vertices[notch.v0]).normalized();
+        for (const auto* set : {&axes, &object_axes}) {
+          const Vec3& c = set == &axes ? centroid : object_centroid;
+          for (const Vec3& a : *set) {
+            for (Vec3 nrm : {a, Vec3(a.cross(t)), Vec3(a.cross(notch.p_OM_O - c))}) {
+              if (nrm.squaredNorm() < 1e-12 * std::max(1.0, (notch.p_OM_O - c).squaredNorm())) continue;
+              nrm.normalize();
+              planes.push_back({nrm, nrm.dot(notch.p_OM_O)});
+            }
+          }
+        }
+      }
       for (size_t k = 0; k < planes.size(); ++k) {
+        // Tied notches on one ring give the same axis planes: estimate and cut each plane once.
+        bool seen = false;
+        for (const auto& c : cands) {
+          if ((c.plane.normal - planes[k].normal).squaredNorm() < kSamePlaneNormal2 && std::abs(c.plane.offset - planes[k].offset) <= eps) {
+            seen = true;
+            break;
+          }
+        }
+        if (seen) continue;
         const CutEstimate est = EstimateCut(mesh, planes[k], notch.p_OM_O, eps);
         ++it.planes_evaluated;
         const double frac = est.below_volume / vol;
         const double minfrac = std::min(frac, 1 - frac);
         if (!(minfrac > kMinSplitFraction) || !(est.cap_area > 0)) continue;  // does not split
         double score = est.cap_area;
-        if (params.criterion == CutCriterion::kBalanced) score = est.cap_area / std::sqrt(minfrac);
+        if (params.criterion != CutCriterion::kSmallestCut) score = est.cap_area / std::sqrt(minfrac);
         cands.push_back({planes[k], score, est.cap_area, static_cast<int>(k), np});
       }
     }
     std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
     double best_score = std::numeric_limits<double>::infinity();
+    int looked = 0;
     for (const auto& c : cands) {
+      if (params.criterion == CutCriterion::kLookahead && looked >= params.lookahead_candidates) break;
       auto split = SplitByPlane(mesh, c.plane);
       std::string why;
       if (!split) {
@@ -790,7 +833,9 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
         chosen_plane = c.plane;
         break;
       }
-      // Lookahead: the worst part concavity after this cut; each extra piece costs one lambda.
+      // Lookahead: the parts' concavities summed (a cut that leaves one part as concave as
+      // before scores worse than one that halves both); each extra piece costs one lambda.
+      ++looked;
       std::vector<std::optional<Analysis>> ans;
       double worst = 0;
       int pieces = 0;
@@ -799,7 +844,9 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
           auto an = Analyze(p, params, pocket_tol);
           ++pieces;
           if (an) {
-            for (const auto& n : an->notches) worst = std::max(worst, n.concavity);
+            double c = an->notches.empty() ? 0.0 : an->protrusion;
+            for (const auto& n : an->notches) c = std::max(c, n.concavity);
+            worst += c;
             ans.emplace_back(std::move(*an));
           } else {
             ans.emplace_back(std::nullopt);

@@ -25,10 +25,19 @@ const char* ConcavityMeasureName(ConcavityMeasure m);
 enum class CutCriterion {
   kSmallestCut,  // seed: the plane whose cut surface (cap) has the smallest area
   kBalanced,     // smallest cap area divided by the smaller part's volume share (avoids slivers)
-  kLookahead,    // cuts each candidate for real and keeps the one whose parts have the least
-                 // concavity (ties: smaller cap); more work per iteration, fewer parts in the end
+  kLookahead,    // cuts the lookahead_candidates best balanced candidates for real and keeps the
+                 // one whose parts' concavities sum lowest; more work per split, fewer parts
 };
 const char* CutCriterionName(CutCriterion c);
+
+// Which planes through the chosen notch are candidates.
+enum class CutFamily {
+  kNotch,  // seed: planes containing the notch edge, sampled across its reflex angle
+  kAxes,   // planes through the notch midpoint built from the principal axes of the component and
+           // of the whole object: normal to an axis, containing an axis and the edge, containing
+           // the axis line through the centroid (meridian planes: staves of thin-walled shells)
+};
+const char* CutFamilyName(CutFamily f);
 
 struct AcdParams {
   double lambda = 0.0;        // m, concavity tolerance; a component is final when its concavity <= this
@@ -44,11 +53,13 @@ struct AcdParams {
                                       // when no other plane through the notch is valid
   ConcavityMeasure measure = ConcavityMeasure::kBridgeDistance;
   CutCriterion criterion = CutCriterion::kSmallestCut;
-  bool principal_planes = false;
-  bool concavity_at_endpoints = false;
+  int lookahead_candidates = 8;  // lookahead: cuts made for real per split, best balanced scores first
+  CutFamily family = CutFamily::kNotch;
+  bool principal_planes = false;        // add the planes through the notch normal to the component's principal axes
+  bool concavity_at_endpoints = false;  // bridge distance: also measure at the notch's two vertices (max)
   // Also count, as the component's concavity, how far its bridges stand from its surface (a ring's
   // hull lid over the hole is far from every notch's nearest bridge, but far from the surface too).
-  bool bridge_protrusion = true;  // bridge distance: also measure at the notch's two vertices (max)  // add the planes through the notch normal to the component's principal axes
+  bool bridge_protrusion = true;
 };
 
 // One cutting plane: points p with normal.dot(p) == offset. The "below" side (normal.dot(p) <

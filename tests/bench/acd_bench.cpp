@@ -141,14 +141,35 @@ struct BenchMesh {
   const char* file;
   double lambda;  // m, the setting reported in the comparison
   PeerRow hacd, vhacd, coacd;
+  bool thin_walled = false;  // cut by principal-axis planes with lookahead (see ThinWallParams)
 };
+
+// The settings for thin-walled shells (the glass): planes from the principal axes through the
+// notch (meridian planes cut a bowl into staves, axis-normal planes into bands), each of the 16
+// best balanced candidates cut for real, the one whose parts' concavities sum lowest kept. The
+// seed's notch planes with the smallest cut slice a 2 mm wall into rings whose hulls fill the bowl.
+AcdParams ThinWallParams(double lambda) {
+  AcdParams p;
+  p.lambda = lambda;
+  p.family = CutFamily::kAxes;
+  p.criterion = CutCriterion::kLookahead;
+  p.lookahead_candidates = 16;
+  return p;
+}
+
+AcdParams ParamsFor(const BenchMesh& b, double lambda) {
+  if (b.thin_walled) return ThinWallParams(lambda);
+  AcdParams p;
+  p.lambda = lambda;
+  return p;
+}
 
 // Peers' rows from ../shared/bench/acd/README.md (measured there on this machine, one core).
 const BenchMesh kBenchMeshes[] = {
     {"ushape.obj", 0.002, {"HACD", 3, 0.20, 0.02}, {"V-HACD", 34, 1.02, 3.6}, {"CoACD", 3, 0.11, 0.86}},
     {"bottle.obj", 0.002, {"HACD", 2, 0.30, 0.02}, {"V-HACD", 64, 5.75, 4.1}, {"CoACD", 2, 0.24, 0.26}},
     {"mug.obj", 0.0027, {"HACD", 12, 34.8, 0.14}, {"V-HACD", 64, 4.65, 11.2}, {"CoACD", 23, 2.75, 5.5}},
-    {"glass.obj", 0.005, {"HACD", 16, 42.9, 4.0}, {"V-HACD", 64, 6.57, 9.0}, {"CoACD", 41, 4.61, 15.7}},
+    {"glass.obj", 0.0046, {"HACD", 16, 42.9, 4.0}, {"V-HACD", 64, 6.57, 9.0}, {"CoACD", 41, 4.61, 15.7}, true},
 };
 
 void PrintTable1() {
@@ -175,14 +196,13 @@ void PrintPeers() {
     if (!Exists(path)) { std::printf("%-8s skipped: %s absent\n", b.file, path.c_str()); continue; }
     auto mesh = Load(path);
     if (!mesh) { std::printf("%-8s skipped: %s\n", b.file, mesh.error().ToString().c_str()); continue; }
-    AcdParams params;
-    params.lambda = b.lambda;
+    const AcdParams params = ParamsFor(b, b.lambda);
     Expected<Decomposition> d = MakeError(ErrorCode::kInternal, "not run");
     const double ours_s = MedianSeconds([&] { d = DecomposeConvex(*mesh, params); });
     if (!d) { std::printf("%-8s ours failed: %s\n", b.file, d.error().ToString().c_str()); continue; }
     auto s = EvaluateDecomposition(*mesh, Hulls(*d), ep);
     char label[64];
-    std::snprintf(label, sizeof label, "graspcheck (l=%.2fmm)", b.lambda * 1e3);
+    std::snprintf(label, sizeof label, "graspcheck (l=%.2fmm%s)", b.lambda * 1e3, b.thin_walled ? ",axes" : "");
     if (s) std::printf("%-8s %-22s %6d %9.2f %7.2f %7.3f %9.4f\n", b.file, label, s->parts, s->hausdorff * 1e3, s->hausdorff_pct, s->iou, ours_s);
 #ifdef GRASPCHECK_HAVE_HACD
     std::vector<TriangleMesh> hh;
@@ -212,14 +232,15 @@ void PrintSweep() {
   EvaluateParams ep;
   ep.surface_samples = 30000;
   ep.grid_resolution = 160;
-  for (const char* file : {"mug.obj", "glass.obj"}) {
+  for (const BenchMesh& b : kBenchMeshes) {
+    const char* file = b.file;
+    if (std::string(file) != "mug.obj" && std::string(file) != "glass.obj") continue;
     const std::string path = kBench + file;
     if (!Exists(path)) continue;
     auto mesh = Load(path);
     if (!mesh) continue;
     for (double l : {0.012, 0.008, 0.006, 0.004, 0.003, 0.0025, 0.002, 0.0015, 0.001}) {
-      AcdParams params;
-      params.lambda = l;
+      AcdParams params = ParamsFor(b, l);
       params.max_parts = 128;
       const double t0 = ThreadSeconds();
       auto d = DecomposeConvex(*mesh, params);

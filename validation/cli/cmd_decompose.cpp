@@ -18,12 +18,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: graspcheck decompose MESH [--lambda L] [--lambda-rel R] [--max-parts K] --out DIR\n"
     "                            [--measure hull-depth|bridge-distance] [--criterion smallest-cut|balanced|lookahead]\n"
+    "                            [--family notch|axes] [--lookahead N]\n"
     "                            [--planes N] [--min-part-share F] [--units mm|cm|m | --scale S] [--score]\n"
     "       graspcheck decompose --evaluate MESH PARTS.obj... [--units ...] [--samples N] [--grid N] [--json]\n"
     "Approximate convex decomposition (Lien & Amato, as in the seed paper): cuts the notch of highest\n"
     "concavity by the plane of smallest cut surface until every component's concavity <= lambda (m;\n"
     "--lambda-rel is a fraction of the bbox diagonal; the larger applies; default lambda-rel 0.01).\n"
     "Writes DIR/decomposition.json, DIR/component_NNN.obj and DIR/component_NNN_hull.obj.\n"
+    "Thin-walled shells (a glass): --family axes --criterion lookahead --lookahead 16 cuts them into staves.\n"
     "--evaluate scores convex parts against MESH: parts, Hausdorff H (mm, % of diagonal), IoU, time.\n";
 
 Expected<LoadedMesh> Load(const std::string& path, Args& args) {
@@ -88,7 +90,7 @@ int RunDecompose(const std::vector<std::string>& argv) {
   if (args.Has("help")) { std::printf("%s", kUsage); return kExitOk; }
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (auto u = args.Unknown({"help", "evaluate", "json", "score", "lambda", "lambda-rel", "max-parts", "out", "measure",
-                             "criterion", "planes", "min-part-share", "units", "scale", "samples", "grid"});
+                             "criterion", "family", "lookahead", "planes", "min-part-share", "units", "scale", "samples", "grid"});
       !u.empty()) {
     return Fail(kExitUsage, u);
   }
@@ -111,6 +113,13 @@ int RunDecompose(const std::vector<std::string>& argv) {
   else if (criterion == "balanced") params.criterion = CutCriterion::kBalanced;
   else if (criterion == "lookahead") params.criterion = CutCriterion::kLookahead;
   else return Fail(kExitUsage, "--criterion must be smallest-cut, balanced or lookahead");
+  const std::string family = args.Get("family", CutFamilyName(params.family));
+  if (family == "notch") params.family = CutFamily::kNotch;
+  else if (family == "axes") params.family = CutFamily::kAxes;
+  else return Fail(kExitUsage, "--family must be notch or axes");
+  params.lookahead_candidates = static_cast<int>(args.GetInt("lookahead", params.lookahead_candidates));
+  if (!args.ok()) return Fail(kExitUsage, args.error());
+  if (params.lookahead_candidates < 1) return Fail(kExitUsage, "--lookahead must be >= 1");
 
   const std::string path = args.positional()[0];
   auto loaded = Load(path, args);
