@@ -8,6 +8,7 @@
 
 #include "planner/collision_shape.h"
 #include "planner/file_io.h"
+#include "planner/grasp_io.h"
 #include "planner/plan.h"
 #include "planner/plan_loop.h"
 #include "planner/scene_io.h"
@@ -33,7 +34,7 @@ struct UnitState {
   std::vector<int> candidate_of_id;        // grasp id -> index into candidates (-1 none)
   SimObject sim_object;
   SimParams sim_params;
-  std::optional<Decomposition> decomposition;
+  std::vector<TriangleMesh> part_meshes, part_hulls;  // decomposition leaves, for the figure
   std::optional<SnapshotScene> snapshots;
   std::string snapshot_setup_error;
   // Bullet contexts are not thread-safe: a worker takes one, uses it, puts it back.
@@ -99,8 +100,7 @@ Status RenderFigureFile(const RenderScene& scene, const std::string& path, int w
   return WritePng(*image, path);
 }
 
-Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const std::string& out_dir,
-                                const std::string& unit_dir) {
+Expected<PlanningProblem> LoadUnitProblem(const SuiteUnit& unit) {
   Scene scene;
   if (!unit.object.scene_path.empty()) {
     auto s = LoadScene(unit.object.scene_path);
@@ -110,7 +110,139 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
     scene = SceneFromMesh(unit.object.mesh_path, unit.object.scale);
   }
   scene.gripper = unit.gripper;
-  auto problem = MakePlanningProblem(scene, LoadOptions{});
+  return MakePlanningProblem(scene, LoadOptions{});
+}
+
+// What plan leaves that the trials and figures need besides the problem: simulation
+// parameters, snapshot scene, the id index. Shared by planning and by resume's reload.
+Status CompleteUnitState(const Suite& suite, const SuiteUnit& unit, UnitState* state, PlannedUnit* pu) {
+  state->sim_object.name = unit.object.name;
+  state->sim_object.mass = state->problem.object_mass;
+  state->sim_object.rho = state->problem.rho;
+  if (auto s = ApplySimOverrides(suite.sim, &state->sim_params); !s) return s;
+  state->sim_params.record_states = suite.snapshots;
+  int max_id = -1;
+  for (const auto& c : state->candidates) max_id = std::max(max_id, c.id);
+  state->candidate_of_id.assign(max_id + 1, -1);
+  pu->grasp_ids.clear();
+  pu->epsilons.clear();
+  for (size_t k = 0; k < state->candidates.size(); ++k) {
+    state->candidate_of_id[state->candidates[k].id] = static_cast<int>(k);
+    pu->grasp_ids.push_back(state->candidates[k].id);
+    pu->epsilons.push_back(state->candidates[k].quality.epsilon);
+  }
+  std::sort(pu->grasp_ids.begin(), pu->grasp_ids.end());
+  if (suite.snapshots) {
+    SnapshotParams sp;
+    sp.width = suite.image_width;
+    sp.height = suite.image_height;
+    auto shots = MakeSnapshotScene(state->problem.object_O, Eigen::Isometry3d::Identity(), *state->problem.gripper,
+                                   nullptr, sp);
+    if (shots) state->snapshots = std::move(*shots);
+    else state->snapshot_setup_error = shots.error().ToString();
+  }
+  return Ok{};
+}
+
+// units/<key>/planned.json: everything a unit's trials and figures need, bit for bit
+// (poses as matrices, not quaternions), written when planning finished; resume reloads it
+// instead of planning again.
+constexpr int kPlannedFormat = 1;
+constexpr const char* kPlannedFile = "planned.json";
+
+nlohmann::json MeshToJson(const TriangleMesh& m) {
+  nlohmann::json v = nlohmann::json::array(), t = nlohmann::json::array();
+  for (const auto& p : m.vertices) v.push_back({p.x(), p.y(), p.z()});
+  for (const auto& f : m.triangles) t.push_back({f.x(), f.y(), f.z()});
+  return {{"vertices", v}, {"triangles", t}};
+}
+
+TriangleMesh MeshFromJson(const nlohmann::json& j) {  // throws nlohmann::json::exception
+  TriangleMesh m;
+  for (const auto& p : j.at("vertices"))
+    m.vertices.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+  for (const auto& f : j.at("triangles")) m.triangles.emplace_back(f.at(0).get<int>(), f.at(1).get<int>(), f.at(2).get<int>());
+  return m;
+}
+
+nlohmann::json PlannedToJson(const UnitState& st, const PlannedUnit& pu) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const auto& c : st.candidates) {
+    nlohmann::json cj = CandidateToJson(c);
+    std::vector<double> X(16);
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) X[4 * r + k] = c.X_OG.matrix()(r, k);
+    cj["X_OG_matrix"] = X;  // row-major 4x4, exact
+    candidates.push_back(cj);
+  }
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const auto& p : st.sim_object.shape.pieces)
+    pieces.push_back({{"hull_O", MeshToJson(p.hull_O)}, {"volume", p.volume}, {"component", p.component}});
+  nlohmann::json parts = nlohmann::json::array();
+  for (size_t k = 0; k < st.part_meshes.size(); ++k)
+    parts.push_back({{"mesh_O", MeshToJson(st.part_meshes[k])}, {"hull_O", MeshToJson(st.part_hulls[k])}});
+  const auto& shape = st.sim_object.shape;
+  return {{"format", kPlannedFormat},
+          {"mesh_hash", st.problem.mesh_hash},
+          {"info", ToJson(pu.info)},
+          {"candidates", candidates},
+          {"shape", {{"pieces", pieces}, {"mesh_volume", shape.mesh_volume}, {"pieces_volume", shape.pieces_volume},
+                     {"added_volume_fraction", shape.added_volume_fraction}}},
+          {"figure_parts", parts}};
+}
+
+Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, const std::string& out_dir,
+                                    const std::string& unit_dir) {
+  const std::string path = (fs::path(out_dir) / unit_dir / kPlannedFile).string();
+  auto text = ReadFile(path);
+  if (!text) return text.error();
+  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  auto stale = [&](const std::string& why) { return MakeError(ErrorCode::kFileNotFound, path + ": " + why); };
+  if (j.is_discarded() || j.value("format", 0) != kPlannedFormat) return stale("not a stored plan");
+  auto problem = LoadUnitProblem(unit);
+  if (!problem) return problem.error();
+  if (j.value("mesh_hash", "") != problem->mesh_hash) return stale("the mesh changed since it was planned");
+  auto state = std::make_shared<UnitState>();
+  state->problem = std::move(*problem);
+  PlannedUnit pu;
+  try {
+    for (const auto& cj : j.at("candidates")) {
+      auto c = CandidateFromJson(cj);
+      if (!c) return stale(c.error().message);
+      const auto X = cj.at("X_OG_matrix").get<std::vector<double>>();
+      if (X.size() != 16) return stale("X_OG_matrix must hold 16 numbers");
+      for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) c->X_OG.matrix()(r, k) = X[4 * r + k];
+      state->candidates.push_back(std::move(*c));
+    }
+    const auto& shape = j.at("shape");
+    for (const auto& pj : shape.at("pieces")) {
+      ConvexPiece piece;
+      piece.hull_O = MeshFromJson(pj.at("hull_O"));
+      piece.volume = pj.at("volume").get<double>();
+      piece.component = pj.at("component").get<int>();
+      state->sim_object.shape.pieces.push_back(std::move(piece));
+    }
+    state->sim_object.shape.mesh_volume = shape.at("mesh_volume").get<double>();
+    state->sim_object.shape.pieces_volume = shape.at("pieces_volume").get<double>();
+    state->sim_object.shape.added_volume_fraction = shape.at("added_volume_fraction").get<double>();
+    for (const auto& part : j.at("figure_parts")) {
+      state->part_meshes.push_back(MeshFromJson(part.at("mesh_O")));
+      state->part_hulls.push_back(MeshFromJson(part.at("hull_O")));
+    }
+    pu.info = UnitResultFromJson(j.at("info"));
+  } catch (const nlohmann::json::exception& e) {
+    return stale(e.what());
+  }
+  if (auto s = CompleteUnitState(suite, unit, state.get(), &pu); !s) return s.error();
+  pu.state = state;
+  return pu;
+}
+
+Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const std::string& out_dir,
+                                const std::string& unit_dir) {
+  const auto t_start = Clock::now();
+  auto problem = LoadUnitProblem(unit);
   if (!problem) return problem.error();
 
   PlanParams params;
@@ -136,35 +268,26 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
   auto state = std::make_shared<UnitState>();
   state->problem = std::move(*problem);
   state->candidates = ChooseCandidates(loop_result->ranked, suite.grasps_per_object);
-  state->decomposition = loop_result->decomposition;
+  const std::optional<Decomposition>& decomposition = loop_result->decomposition;
+  if (decomposition && suite.figures)
+    for (int leaf : decomposition->leaves) {
+      state->part_meshes.push_back(decomposition->nodes[leaf].mesh_O);
+      state->part_hulls.push_back(decomposition->nodes[leaf].hull_O);
+    }
 
   // The simulator's collision shape: the decomposition's hulls when the loop made one, else
   // the object's own decomposition (a non-convex object must not be simulated as its hull).
   Expected<CollisionShape> shape = MakeError(ErrorCode::kInternal, "no shape");
-  if (state->decomposition) {
-    shape = MakeCollisionShape(*state->decomposition);
+  if (decomposition) {
+    shape = MakeCollisionShape(*decomposition);
   } else {
     auto d = DecomposeConvex(state->problem.object_O, PlanLoopParams::DefaultLoopAcdParams());
     shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(state->problem.object_O);
   }
   if (!shape) return shape.error();
-  state->sim_object.name = unit.object.name;
   state->sim_object.shape = std::move(*shape);
-  state->sim_object.mass = state->problem.object_mass;
-  state->sim_object.rho = state->problem.rho;
-  if (auto s = ApplySimOverrides(suite.sim, &state->sim_params); !s) return s.error();
-  state->sim_params.record_states = suite.snapshots;
-
   PlannedUnit pu;
-  int max_id = -1;
-  for (const auto& c : state->candidates) max_id = std::max(max_id, c.id);
-  state->candidate_of_id.assign(max_id + 1, -1);
-  for (size_t k = 0; k < state->candidates.size(); ++k) {
-    state->candidate_of_id[state->candidates[k].id] = static_cast<int>(k);
-    pu.grasp_ids.push_back(state->candidates[k].id);
-    pu.epsilons.push_back(state->candidates[k].quality.epsilon);
-  }
-  std::sort(pu.grasp_ids.begin(), pu.grasp_ids.end());
+  if (auto s = CompleteUnitState(suite, unit, state.get(), &pu); !s) return s.error();
 
   // The plan summary: deterministic fields only (times go to plan.json and plan_seconds).
   int geometric = 0, feasible = 0;
@@ -172,19 +295,20 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
     geometric += c.filters.geometric_ok();
     feasible += c.filters.feasible();
   }
+  const std::string input = unit.object.mesh_path.empty() ? unit.object.scene_path : unit.object.mesh_path;
   pu.info.plan = {{"candidates_generated", static_cast<int>(loop_result->ranked.size())},
                   {"geometric_ok", geometric},
                   {"feasible", feasible},
                   {"simulated", static_cast<int>(pu.grasp_ids.size())},
                   {"planning_targets", static_cast<int>(loop_result->steps.size())},
                   {"found_feasible", loop_result->found_feasible},
-                  {"decomposed", state->decomposition.has_value()},
+                  {"decomposed", decomposition.has_value()},
                   {"collision_pieces", static_cast<int>(state->sim_object.shape.pieces.size())},
                   {"strategy", LoopStrategyName(loop.strategy)},
                   {"order", ComponentOrderName(loop.order)},
-                  {"inputs", {{"mesh", unit.object.mesh_path.empty() ? unit.object.scene_path : unit.object.mesh_path},
-                              {"mesh_file_hash", HashFileHex(unit.object.mesh_path.empty() ? unit.object.scene_path
-                                                                                             : unit.object.mesh_path)},
+                  {"inputs", {{"mesh", RecordPath(input, suite).path},
+                              {"mesh_root", RecordPath(input, suite).root},
+                              {"mesh_file_hash", HashFileHex(input)},
                               {"mesh_hash", state->problem.mesh_hash},
                               {"gripper", state->problem.gripper->profile.name},
                               {"gripper_urdf_hash", HashFileHex(state->problem.gripper->profile.urdf_path)}}}};
@@ -199,16 +323,9 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
                                                  {"force_closure", c.quality.force_closure},
                                                  {"quality", QualityJson(c.quality)}, {"opening", c.opening}});
   WriteFileAtomic(abs_unit + "/plan.json", plan_json.dump(1) + "\n");
-
-  if (suite.snapshots) {
-    SnapshotParams sp;
-    sp.width = suite.image_width;
-    sp.height = suite.image_height;
-    auto shots = MakeSnapshotScene(state->problem.object_O, Eigen::Isometry3d::Identity(), *state->problem.gripper,
-                                   nullptr, sp);
-    if (shots) state->snapshots = std::move(*shots);
-    else state->snapshot_setup_error = shots.error().ToString();
-  }
+  pu.info.plan_seconds = Since(t_start);
+  // Last: its presence means the plan is complete (a failed write only costs a re-plan).
+  WriteFileAtomic(abs_unit + "/" + kPlannedFile, PlannedToJson(*state, pu).dump() + "\n");
   pu.state = state;
   return pu;
 }
@@ -294,15 +411,24 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
     info->render_seconds += st.snapshot_seconds;  // snapshots were drawn inside trials
   }
   const fs::path dir = fs::path(out_dir) / unit_dir;
-  if (suite.snapshots && !st.last_frames.empty()) {
+  if (suite.snapshots) {
+    // Trials of an earlier, interrupted session have their last frame on disk only.
+    std::map<int, Image> frames;
+    {
+      std::lock_guard<std::mutex> lock(st.mutex);
+      frames = st.last_frames;
+    }
+    for (const auto& t : trials)
+      if (!frames.count(t.grasp_id) && !t.snapshots.empty())
+        if (auto img = ReadPng((fs::path(out_dir) / t.snapshots.back()).string())) frames[t.grasp_id] = std::move(*img);
     std::vector<const TrialRecord*> order;
     for (const auto& t : trials)
-      if (st.last_frames.count(t.grasp_id)) order.push_back(&t);
+      if (frames.count(t.grasp_id)) order.push_back(&t);
     std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->epsilon > b->epsilon; });
     std::vector<SheetCell> cells;
     for (const auto* t : order) {
       SheetCell c;
-      c.image = st.last_frames.at(t->grasp_id);
+      c.image = std::move(frames.at(t->grasp_id));
       char cap[96];
       std::snprintf(cap, sizeof cap, "#%d eps %.3f %s", t->grasp_id, t->epsilon,
                     !t->error.empty() ? "error" : t->held_all ? "held" : "failed");
@@ -310,6 +436,7 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
       c.color = OutcomeColor(t->held_all ? "held" : "dropped");
       cells.push_back(std::move(c));
     }
+    if (cells.empty()) return;
     SheetParams sp;
     sp.columns = 4;
     sp.cell_width = 200;
@@ -320,14 +447,19 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
     else if (!sheet)
       info->warnings.push_back("contact sheet: " + sheet.error().ToString());
   }
+}
+
+void FiguresStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& planned, const std::string& out_dir,
+                  const std::string& unit_dir, UnitResult* info) {
+  const auto& st = *std::static_pointer_cast<const UnitState>(planned.state);
   if (!suite.figures) return;
   const int w = 480, h = 360;
-  if (st.decomposition) {
+  if (!st.part_meshes.empty()) {
     RenderScene scene;
     std::vector<std::shared_ptr<const TriangleMesh>> parts, hulls;
-    for (int leaf : st.decomposition->leaves) {
-      parts.push_back(std::make_shared<TriangleMesh>(st.decomposition->nodes[leaf].mesh_O));
-      hulls.push_back(std::make_shared<TriangleMesh>(st.decomposition->nodes[leaf].hull_O));
+    for (size_t k = 0; k < st.part_meshes.size(); ++k) {
+      parts.push_back(std::make_shared<TriangleMesh>(st.part_meshes[k]));
+      hulls.push_back(std::make_shared<TriangleMesh>(st.part_hulls[k]));
     }
     AddDecomposition(&scene, parts, hulls, Eigen::Isometry3d::Identity());
     PlaceGroundUnder(&scene);
@@ -362,6 +494,8 @@ Expected<Pipeline> MakeDefaultPipeline() {
   p.plan = PlanStage;
   p.simulate = SimulateStage;
   p.render = RenderStage;
+  p.figures = FiguresStage;
+  p.load_plan = LoadPlanStage;
   return p;
 }
 

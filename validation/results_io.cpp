@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "planner/file_io.h"
+#include "planner/gripper.h"
 #include "validation/report_html.h"
 
 namespace graspcheck {
@@ -423,10 +424,14 @@ Expected<RunResults> LoadResultsFolder(const std::string& dir) {
   nlohmann::json m = nlohmann::json::parse(*text, nullptr, false);
   if (m.is_discarded() || !m.contains("suite"))
     return MakeError(ErrorCode::kUnreadableFormat, manifest_path + ": not a run manifest");
-  auto suite = SuiteFromJson(m["suite"], "", "");
+  // Recorded paths resolve against this clone's assets and the suite file's folder.
+  const std::string asset_dir = AssetDirectory();
+  const std::string suite_dir = RecordedSuiteFolder(m["suite"], asset_dir);
+  auto suite = SuiteFromJson(m["suite"], suite_dir, asset_dir);
   if (!suite) return MakeError(suite.error().code, manifest_path + ": " + suite.error().message);
   r.suite = *suite;
-  r.suite.source = m["suite"].value("source", "");
+  const std::string source = m["suite"].value("source", "");
+  r.suite.source = m["suite"].value("source_root", "") == "assets" ? (fs::path(asset_dir) / source).string() : source;
   r.shard.index = m.value("/shard/index"_json_pointer, 0);
   r.shard.count = m.value("/shard/count"_json_pointer, 1);
   std::error_code ec;

@@ -7,8 +7,11 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
+
+#include <time.h>
 
 #include "planner/file_io.h"
 
@@ -21,6 +24,29 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// One task of the schedule, for RunOptions::trace_path.
+struct TraceEvent {
+  std::string name, category;
+  int worker = 0;
+  double start = 0, wall = 0, cpu = 0;  // s since the run started; wall and thread-CPU s
+};
+
+// Times one task on the calling worker.
+struct TaskTimer {
+  Clock::time_point start = Clock::now();
+  double cpu0 = ThreadCpuSeconds();
+  TraceEvent Finish(Clock::time_point run_start, std::string name, std::string category, int worker) const {
+    return {std::move(name), std::move(category), worker, Seconds(run_start, start), Seconds(start, Clock::now()),
+            ThreadCpuSeconds() - cpu0};
+  }
+};
+
 std::string GripperStem(const std::string& g) { return fs::path(g).stem().string(); }
 
 struct TrialKey {
@@ -31,15 +57,38 @@ struct TrialKey {
   }
 };
 
+enum class TaskKind { kPlan, kFigures, kTrial, kFinish };
+
+struct Task {
+  TaskKind kind = TaskKind::kPlan;
+  size_t unit = 0;
+  int grasp_id = -1;  // kTrial only
+};
+
+// A-priori cost of a unit, to plan the expensive ones first (their trials then overlap with
+// everything else, and the run ends on cheap trials instead of one long tail): the size of
+// the input file, a proxy for its facet count. Deterministic; only the order depends on it.
+uintmax_t UnitCostEstimate(const SuiteUnit& u) {
+  std::error_code ec;
+  const std::string& path = u.object.mesh_path.empty() ? u.object.scene_path : u.object.mesh_path;
+  const uintmax_t size = fs::file_size(path, ec);
+  return ec ? 0 : size;
+}
+
 // Shared state of one run. Every member is guarded by `mutex`.
 struct RunState {
   std::mutex mutex;
   std::condition_variable cv;
-  std::deque<size_t> plan_queue;                 // indices into units
-  std::deque<std::pair<size_t, int>> trial_queue;  // (unit, grasp id)
+  // Ready tasks by kind; a worker takes finish, then figures, then trials, then plans: the
+  // first two are short and release a unit's memory, trials before plans bound how many
+  // units are in flight at once.
+  std::deque<Task> finish_queue, figures_queue, trial_queue, plan_queue;
   std::vector<SuiteUnit> units;
   std::vector<std::shared_ptr<PlannedUnit>> planned;
-  std::vector<int> remaining;                    // trials left per unit
+  std::vector<int> pending;                      // trials and figure tasks left per unit
+  std::vector<std::optional<UnitResult>> figure_info;  // what the figures task added
+  std::vector<std::vector<int>> grasp_ids;       // per unit planned in this session
+  std::vector<bool> replanned;                   // planned (or its plan reloaded) in this session
   std::vector<bool> unit_done;
   std::vector<std::vector<TrialRecord>> unit_trials;  // trials of each unit (old and new)
   std::vector<UnitResult> results;
@@ -52,6 +101,7 @@ struct RunState {
   Clock::time_point start;
   std::function<void(const ProgressState&)> progress;
   int suite_grasps_per_object = 1;
+  std::vector<TraceEvent> trace;
 
   ProgressState Snapshot(const std::string& current) const {
     ProgressState s;
@@ -67,7 +117,41 @@ struct RunState {
     s.current = current;
     return s;
   }
+
+  bool PopTask(Task* t) {
+    for (auto* q : {&finish_queue, &figures_queue, &trial_queue, &plan_queue})
+      if (!q->empty()) {
+        *t = q->front();
+        q->pop_front();
+        return true;
+      }
+    return false;
+  }
+
+  // One task of unit i is done; with none left, its finish task becomes ready.
+  void TaskDone(size_t i) {
+    if (--pending[i] == 0) finish_queue.push_back({TaskKind::kFinish, i, -1});
+  }
 };
+
+nlohmann::json TraceJson(const std::vector<TraceEvent>& events) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& e : events)
+    list.push_back({{"name", e.name}, {"cat", e.category}, {"ph", "X"}, {"pid", 1}, {"tid", e.worker},
+                    {"ts", std::llround(e.start * 1e6)}, {"dur", std::llround(e.wall * 1e6)},
+                    {"args", {{"cpu_ms", e.cpu * 1e3}}}});
+  return {{"traceEvents", list}, {"displayTimeUnit", "ms"}};
+}
+
+const char* KindName(TaskKind k) {
+  switch (k) {
+    case TaskKind::kPlan: return "plan";
+    case TaskKind::kFigures: return "figures";
+    case TaskKind::kTrial: return "trial";
+    case TaskKind::kFinish: return "finish";
+  }
+  return "?";
+}
 
 }  // namespace
 
@@ -116,15 +200,21 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   st.units = ShardUnits(SuiteUnits(suite), options.shard);
   const size_t n = st.units.size();
   st.planned.resize(n);
-  st.remaining.assign(n, 0);
+  st.pending.assign(n, 0);
+  st.figure_info.resize(n);
+  st.grasp_ids.resize(n);
+  st.replanned.assign(n, false);
   st.unit_done.assign(n, false);
   st.unit_trials.resize(n);
   st.results.resize(n);
+  std::map<std::pair<std::string, std::string>, size_t> unit_of;
+  for (size_t i = 0; i < n; ++i) unit_of[{st.units[i].object.name, GripperStem(st.units[i].gripper)}] = i;
   for (const auto& t : old_trials)
-    for (size_t i = 0; i < n; ++i)
-      if (st.units[i].object.name == t.object && GripperStem(st.units[i].gripper) == GripperStem(t.gripper))
-        st.unit_trials[i].push_back(t);
+    if (auto it = unit_of.find({t.object, GripperStem(t.gripper)}); it != unit_of.end())
+      st.unit_trials[it->second].push_back(t);
+  std::vector<size_t> to_plan;
   for (size_t i = 0; i < n; ++i) {
+    st.trials_done += static_cast<int>(st.unit_trials[i].size());
     auto it = done_units.find(st.units[i].key);
     if (it != done_units.end()) {  // finished before: nothing to redo
       st.results[i] = it->second;
@@ -132,29 +222,148 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
       ++st.units_done;
       ++st.units_planned;
       st.trials_planned += static_cast<int>(st.unit_trials[i].size());
-      st.trials_done += static_cast<int>(st.unit_trials[i].size());
     } else {
-      st.plan_queue.push_back(i);
-      st.trials_done += static_cast<int>(st.unit_trials[i].size());
+      to_plan.push_back(i);
     }
   }
+  std::vector<uintmax_t> cost(n, 0);
+  for (size_t i : to_plan) cost[i] = UnitCostEstimate(st.units[i]);
+  std::stable_sort(to_plan.begin(), to_plan.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
+  for (size_t i : to_plan) st.plan_queue.push_back({TaskKind::kPlan, i, -1});
 
   auto unit_dir_of = [](const SuiteUnit& u) { return (fs::path("units") / u.key).string(); };
+  auto figures_json_of = [&](const SuiteUnit& u) { return (fs::path(out) / "units" / u.key / "figures.json").string(); };
 
-  // Runs with the lock held by the caller released: writes the unit's files.
-  auto finish_unit = [&](size_t i) {
+  // Each Run* below is called without the lock and returns what to merge under it.
+  auto run_plan = [&](size_t i) {
+    const SuiteUnit& u = st.units[i];
+    const auto t0 = Clock::now();
+    Expected<PlannedUnit> planned = MakeError(ErrorCode::kFileNotFound, "not planned");
+    bool reused = false;
+    if (options.resume && pipeline.load_plan) {
+      try {
+        planned = pipeline.load_plan(suite, u, out, unit_dir_of(u));
+        reused = planned.ok();
+      } catch (const std::exception&) {
+        planned = MakeError(ErrorCode::kFileNotFound, "stored plan unreadable");
+      }
+    }
+    if (!reused) {
+      try {
+        planned = pipeline.plan(suite, u, out, unit_dir_of(u));
+      } catch (const std::exception& e) {
+        planned = MakeError(ErrorCode::kInternal, std::string("planning crashed: ") + e.what());
+      }
+    }
+    auto p = std::make_shared<PlannedUnit>();
+    if (planned) {
+      *p = std::move(*planned);
+      if (p->grasp_ids.empty()) {
+        p->info.ok = false;
+        p->info.error_code = ErrorCodeName(ErrorCode::kNoGrasp);
+        p->info.error = "no candidate passed the geometric filters";
+      }
+    } else {
+      p->info.ok = false;
+      p->info.error_code = ErrorCodeName(planned.error().code);
+      p->info.error = planned.error().message;
+    }
+    if (p->info.plan_seconds <= 0) p->info.plan_seconds = Seconds(t0, Clock::now());
+    p->info.planned_trials = static_cast<int>(p->grasp_ids.size());
+    // Figures a previous session already drew are kept.
+    std::optional<UnitResult> figs;
+    if (options.resume && p->info.ok && pipeline.figures)
+      if (auto text = ReadFile(figures_json_of(u))) {
+        nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+        if (!j.is_discarded()) figs = UnitResultFromJson(j);
+      }
+    std::lock_guard<std::mutex> lock(st.mutex);
+    st.planned[i] = p;
+    st.grasp_ids[i] = p->grasp_ids;
+    st.replanned[i] = true;
+    ++st.units_planned;
+    st.trials_planned += static_cast<int>(p->grasp_ids.size());
+    st.pending[i] = 1;  // released below, once every task of the unit is queued
+    if (p->info.ok && pipeline.figures) {
+      if (figs) {
+        st.figure_info[i] = std::move(figs);
+      } else {
+        st.figures_queue.push_back({TaskKind::kFigures, i, -1});
+        ++st.pending[i];
+      }
+    }
+    for (int gid : p->grasp_ids)
+      if (!done_trials.count({u.object.name, GripperStem(u.gripper), gid})) {
+        st.trial_queue.push_back({TaskKind::kTrial, i, gid});
+        ++st.pending[i];
+      }
+    st.TaskDone(i);
+    if (st.progress) st.progress(st.Snapshot(u.key));
+  };
+
+  auto run_figures = [&](size_t i) {
+    const SuiteUnit& u = st.units[i];
+    UnitResult figs;
+    const auto t0 = Clock::now();
+    try {
+      pipeline.figures(suite, u, *st.planned[i], out, unit_dir_of(u), &figs);
+    } catch (const std::exception& e) {
+      figs.warnings.push_back(std::string("figures failed: ") + e.what());
+    }
+    figs.render_seconds += Seconds(t0, Clock::now());
+    // Kept for resume: an interrupted unit does not draw its figures again.
+    Status s = MakeDirectories((fs::path(out) / unit_dir_of(u)).string());
+    if (s) s = WriteFileAtomic(figures_json_of(u), ToJson(figs).dump(1) + "\n");
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (!s && st.io_status) st.io_status = s;
+    st.figure_info[i] = std::move(figs);
+    st.TaskDone(i);
+  };
+
+  auto run_trial = [&](size_t i, int gid) {
+    const SuiteUnit& u = st.units[i];
+    const auto t0 = Clock::now();
+    TrialRecord rec;
+    try {
+      rec = pipeline.simulate(suite, u, *st.planned[i], gid, out, unit_dir_of(u));
+    } catch (const std::exception& e) {
+      rec.error = std::string("trial crashed: ") + e.what();
+    }
+    // The harness names trials, so that resume, merge and regress can match them.
+    rec.object = u.object.name;
+    rec.gripper = GripperStem(u.gripper);
+    rec.grasp_id = gid;
+    if (rec.wall_time <= 0) rec.wall_time = Seconds(t0, Clock::now());
+    // On disk before the trial counts as done (one O_APPEND write per line: never interleaved).
+    const Status s = AppendLine(trials_path, ToJson(rec).dump());
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (!s && st.io_status) st.io_status = s;
+    st.unit_trials[i].push_back(std::move(rec));
+    ++st.trials_done;
+    st.TaskDone(i);
+    if (st.progress) st.progress(st.Snapshot(u.key));
+  };
+
+  auto run_finish = [&](size_t i) {
     const SuiteUnit& u = st.units[i];
     UnitResult info;
     std::vector<TrialRecord> trials;
+    std::optional<UnitResult> figs;
     {
       std::lock_guard<std::mutex> lock(st.mutex);
       info = st.planned[i] ? st.planned[i]->info : st.results[i];
       trials = st.unit_trials[i];
+      figs = st.figure_info[i];
     }
     info.index = u.index;
     info.key = u.key;
     info.object = u.object.name;
     info.gripper = GripperStem(u.gripper);
+    if (figs) {
+      info.figures.insert(info.figures.end(), figs->figures.begin(), figs->figures.end());
+      info.warnings.insert(info.warnings.end(), figs->warnings.begin(), figs->warnings.end());
+      info.render_seconds += figs->render_seconds;
+    }
     if (info.ok && pipeline.render && st.planned[i]) {
       const auto t0 = Clock::now();
       std::sort(trials.begin(), trials.end(), [](const auto& a, const auto& b) { return a.grasp_id < b.grasp_id; });
@@ -171,100 +380,34 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
     std::lock_guard<std::mutex> lock(st.mutex);
     if (!s && st.io_status) st.io_status = s;
     st.results[i] = info;
+    st.planned[i].reset();  // the unit's state (meshes, Bullet worlds, frames) is no longer needed
     st.unit_done[i] = true;
     ++st.units_done;
     if (st.progress) st.progress(st.Snapshot(u.key));
-    st.cv.notify_all();
   };
 
-  auto worker = [&]() {
+  const bool tracing = !options.trace_path.empty();
+  auto worker = [&](int worker_index) {
     std::unique_lock<std::mutex> lock(st.mutex);
     for (;;) {
-      if (!st.trial_queue.empty()) {
-        auto [i, gid] = st.trial_queue.front();
-        st.trial_queue.pop_front();
+      Task t;
+      if (st.PopTask(&t)) {
         ++st.busy;
         lock.unlock();
-        const SuiteUnit& u = st.units[i];
-        const auto t0 = Clock::now();
-        TrialRecord rec;
-        try {
-          rec = pipeline.simulate(suite, u, *st.planned[i], gid, out, unit_dir_of(u));
-        } catch (const std::exception& e) {
-          rec.error = std::string("trial crashed: ") + e.what();
+        const TaskTimer timer;
+        switch (t.kind) {
+          case TaskKind::kPlan: run_plan(t.unit); break;
+          case TaskKind::kFigures: run_figures(t.unit); break;
+          case TaskKind::kTrial: run_trial(t.unit, t.grasp_id); break;
+          case TaskKind::kFinish: run_finish(t.unit); break;
         }
-        // The harness names trials, so that resume, merge and regress can match them.
-        rec.object = u.object.name;
-        rec.gripper = GripperStem(u.gripper);
-        rec.grasp_id = gid;
-        if (rec.wall_time <= 0) rec.wall_time = Seconds(t0, Clock::now());
-        const Status s = AppendLine(trials_path, ToJson(rec).dump());
+        TraceEvent e;
+        if (tracing)
+          e = timer.Finish(st.start, st.units[t.unit].key + (t.kind == TaskKind::kTrial ? " #" + std::to_string(t.grasp_id) : ""),
+                           KindName(t.kind), worker_index);
         lock.lock();
-        if (!s && st.io_status) st.io_status = s;
-        st.unit_trials[i].push_back(std::move(rec));
-        ++st.trials_done;
+        if (tracing) st.trace.push_back(std::move(e));
         --st.busy;
-        const bool last = --st.remaining[i] == 0;
-        if (st.progress) st.progress(st.Snapshot(u.key));
-        if (last) {
-          ++st.busy;
-          lock.unlock();
-          finish_unit(i);
-          lock.lock();
-          --st.busy;
-        }
-        st.cv.notify_all();
-        continue;
-      }
-      if (!st.plan_queue.empty()) {
-        const size_t i = st.plan_queue.front();
-        st.plan_queue.pop_front();
-        ++st.busy;
-        lock.unlock();
-        const SuiteUnit& u = st.units[i];
-        const auto t0 = Clock::now();
-        Expected<PlannedUnit> planned = MakeError(ErrorCode::kInternal, "not planned");
-        try {
-          planned = pipeline.plan(suite, u, out, unit_dir_of(u));
-        } catch (const std::exception& e) {
-          planned = MakeError(ErrorCode::kInternal, std::string("planning crashed: ") + e.what());
-        }
-        auto p = std::make_shared<PlannedUnit>();
-        if (planned) {
-          *p = std::move(*planned);
-          if (p->grasp_ids.empty()) {
-            p->info.ok = false;
-            p->info.error_code = ErrorCodeName(ErrorCode::kNoGrasp);
-            p->info.error = "no candidate passed the geometric filters";
-          }
-        } else {
-          p->info.ok = false;
-          p->info.error_code = ErrorCodeName(planned.error().code);
-          p->info.error = planned.error().message;
-        }
-        p->info.plan_seconds = Seconds(t0, Clock::now());
-        p->info.planned_trials = static_cast<int>(p->grasp_ids.size());
-        lock.lock();
-        st.planned[i] = p;
-        ++st.units_planned;
-        st.trials_planned += static_cast<int>(p->grasp_ids.size());
-        int todo = 0;
-        for (int gid : p->grasp_ids)
-          if (!done_trials.count({u.object.name, GripperStem(u.gripper), gid})) {
-            st.trial_queue.emplace_back(i, gid);
-            ++todo;
-          }
-        st.remaining[i] = todo;
-        --st.busy;
-        if (todo == 0) {
-          ++st.busy;
-          lock.unlock();
-          finish_unit(i);
-          lock.lock();
-          --st.busy;
-        } else if (st.progress) {
-          st.progress(st.Snapshot(u.key));
-        }
         st.cv.notify_all();
         continue;
       }
@@ -277,8 +420,8 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   };
 
   std::vector<std::thread> threads;
-  for (int k = 1; k < options.jobs; ++k) threads.emplace_back(worker);
-  worker();
+  for (int k = 1; k < options.jobs; ++k) threads.emplace_back(worker, k);
+  worker(0);
   for (auto& t : threads) t.join();
   if (!st.io_status) return st.io_status.error();
 
@@ -291,15 +434,12 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   // Only trials the suite asks for: a resumed folder may hold stale extras.
   std::set<TrialKey> wanted;
   for (size_t i = 0; i < n; ++i)
-    if (st.planned[i])
-      for (int gid : st.planned[i]->grasp_ids) wanted.insert({st.units[i].object.name, GripperStem(st.units[i].gripper), gid});
+    for (int gid : st.grasp_ids[i]) wanted.insert({st.units[i].object.name, GripperStem(st.units[i].gripper), gid});
   r.trials.erase(std::remove_if(r.trials.begin(), r.trials.end(),
                                 [&](const TrialRecord& t) {
-                                  for (size_t i = 0; i < n; ++i)
-                                    if (st.planned[i] && st.units[i].object.name == t.object &&
-                                        GripperStem(st.units[i].gripper) == GripperStem(t.gripper))
-                                      return !wanted.count({t.object, GripperStem(t.gripper), t.grasp_id});
-                                  return false;
+                                  auto it = unit_of.find({t.object, GripperStem(t.gripper)});
+                                  return it != unit_of.end() && st.replanned[it->second] &&
+                                         !wanted.count({t.object, GripperStem(t.gripper), t.grasp_id});
                                 }),
                  r.trials.end());
   NormalizeResults(&r);
@@ -309,15 +449,21 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
     r.timing.render_seconds += u.render_seconds;
   }
   r.timing.jobs = options.jobs;
-  const auto t_report = Clock::now();
+  const TaskTimer report_timer;
   const AgreementReport agreement = AnalyzeRun(r);  // the bootstrap: the report's main cost
-  r.timing.report_seconds = Seconds(t_report, Clock::now());
+  r.timing.report_seconds = Seconds(report_timer.start, Clock::now());
   r.timing.wall_seconds = Seconds(st.start, Clock::now());
   const nlohmann::json timing = {{"wall_seconds", r.timing.wall_seconds}, {"plan_seconds", r.timing.plan_seconds},
                                  {"sim_seconds", r.timing.sim_seconds},   {"render_seconds", r.timing.render_seconds},
                                  {"report_seconds", r.timing.report_seconds}, {"jobs", r.timing.jobs}};
   if (auto s = WriteFileAtomic((fs::path(out) / "timing.json").string(), timing.dump(2) + "\n"); !s) return s.error();
+  if (tracing) st.trace.push_back(report_timer.Finish(st.start, "statistics", "report", 0));
+  const TaskTimer write_timer;
   if (auto s = WriteResultsFolder(r, agreement, out); !s) return s.error();
+  if (tracing) {
+    st.trace.push_back(write_timer.Finish(st.start, "summary, csv, junit, report.html", "report", 0));
+    if (auto s = WriteFileAtomic(options.trace_path, TraceJson(st.trace).dump() + "\n"); !s) return s.error();
+  }
   return r;
 }
 

@@ -42,6 +42,17 @@ struct Pipeline {
   std::function<void(const Suite&, const SuiteUnit&, const PlannedUnit&, const std::vector<TrialRecord>&,
                      const std::string& out_dir, const std::string& unit_dir, UnitResult* info)>
       render;
+  // Optional: the figures that need only the plan (decomposition, best grasp). They run as a
+  // task of their own as soon as the unit is planned, in parallel with its trials; they add
+  // figure paths, warnings and render_seconds to *info.
+  std::function<void(const Suite&, const SuiteUnit&, const PlannedUnit&, const std::string& out_dir,
+                     const std::string& unit_dir, UnitResult* info)>
+      figures;
+  // Optional, for resume: the plan an interrupted run finished and stored under unit_dir,
+  // without planning again (kFileNotFound when there is none, then the unit is planned).
+  std::function<Expected<PlannedUnit>(const Suite&, const SuiteUnit&, const std::string& out_dir,
+                                      const std::string& unit_dir)>
+      load_plan;
   std::string description;  // what the stages are, recorded in summary.json
 };
 
@@ -54,6 +65,10 @@ struct RunOptions {
   Shard shard;                   // {0, 1}: the whole suite
   bool resume = false;           // keep finished units and trials found in out_dir
   std::function<void(const ProgressState&)> progress;  // called from workers, serialised
+  // When set, the schedule (every plan, trial, figure and finish task with its worker, wall
+  // and thread-CPU time) is written there as Chrome trace-event JSON (chrome://tracing,
+  // ui.perfetto.dev): where the time goes with several jobs.
+  std::string trace_path;
 };
 
 // Runs the suite into options.out_dir. With resume, out_dir/run.json must describe the same

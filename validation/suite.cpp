@@ -36,9 +36,15 @@ std::string Resolve(const std::string& base_dir, const std::string& p) {
   return (fs::path(base_dir) / p).lexically_normal().string();
 }
 
-// Reads one object entry: {"name", "mesh"|"file"|"path"|"scene", "scale"}.
-Expected<SuiteObject> ObjectFromJson(const nlohmann::json& e, const std::string& base_dir) {
+// Reads one object entry: {"name", "mesh"|"file"|"path"|"scene", "scale", "root"}.
+Expected<SuiteObject> ObjectFromJson(const nlohmann::json& e, std::string base_dir, const std::string& asset_dir) {
   SuiteObject o;
+  if (e.is_object() && e.contains("root")) {
+    const nlohmann::json root = e["root"];
+    if (root == "assets") base_dir = asset_dir;
+    else if (root != "suite" && root != "")
+      return MakeError(ErrorCode::kInvalidArgument, "suite object \"root\" must be \"assets\" or \"suite\": " + e.dump());
+  }
   if (e.is_string()) {
     o.mesh_path = Resolve(base_dir, e.get<std::string>());
     o.name = fs::path(o.mesh_path).stem().string();
@@ -79,13 +85,13 @@ Expected<std::vector<SuiteObject>> BundledObjects(const std::string& asset_dir) 
     const nlohmann::json list = j.is_object() && j.contains("objects") ? j["objects"] : j;
     if (list.is_array()) {
       for (const auto& e : list) {
-        auto o = ObjectFromJson(e, dir.string());
+        auto o = ObjectFromJson(e, dir.string(), asset_dir);
         if (!o) return o.error();
         objects.push_back(*o);
       }
     } else if (list.is_object()) {  // {"name": {...}} form
       for (const auto& [name, e] : list.items()) {
-        auto o = ObjectFromJson(e, dir.string());
+        auto o = ObjectFromJson(e, dir.string(), asset_dir);
         if (!o) return o.error();
         o->name = name;
         objects.push_back(*o);
@@ -96,7 +102,7 @@ Expected<std::vector<SuiteObject>> BundledObjects(const std::string& asset_dir) 
   } else if (fs::is_directory(dir, ec)) {
     for (const auto& entry : fs::directory_iterator(dir, ec))
       if (entry.is_regular_file() && IsMeshFile(entry.path()))
-        objects.push_back({entry.path().stem().string(), entry.path().string(), "", 1.0});
+        objects.push_back({entry.path().stem().string(), entry.path().string(), "", 1.0, ""});
     std::sort(objects.begin(), objects.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   }
   if (objects.empty())
@@ -143,6 +149,8 @@ Expected<Suite> DefaultSuite(const std::string& asset_dir) {
   auto objects = BundledObjects(asset_dir);
   if (!objects) return objects.error();
   suite.objects = *objects;
+  suite.asset_dir = asset_dir;
+  for (auto& o : suite.objects) o.file_hash = HashFileHex(o.mesh_path);
   return suite;
 }
 
@@ -151,7 +159,7 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   static const std::set<std::string> kKnown = {
       "name", "objects", "grippers", "grasps_per_object", "candidates", "strategy", "planner", "protocols",
       "sim", "seed", "snapshots", "figures", "image_width", "image_height", "bootstrap_samples",
-      "reliability_bins", "description", "source"};
+      "reliability_bins", "description", "source", "source_root"};
   for (const auto& [k, v] : j.items())
     if (!kKnown.count(k)) return MakeError(ErrorCode::kInvalidArgument, "unknown suite key '" + k + "' (see docs/suite.md)");
   Suite s;
@@ -170,7 +178,7 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
           s.objects.insert(s.objects.end(), b->begin(), b->end());
           continue;
         }
-        auto o = ObjectFromJson(e, base_dir);
+        auto o = ObjectFromJson(e, base_dir, asset_dir);
         if (!o) return o.error();
         s.objects.push_back(*o);
       }
@@ -204,6 +212,8 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   if (s.reliability_bins < 1) return MakeError(ErrorCode::kInvalidArgument, "reliability_bins must be >= 1");
   if (s.image_width < 16 || s.image_height < 16 || s.image_width > 4096 || s.image_height > 4096)
     return MakeError(ErrorCode::kInvalidArgument, "image size must be within 16..4096 px");
+  s.asset_dir = asset_dir;
+  for (auto& o : s.objects) o.file_hash = HashFileHex(o.mesh_path.empty() ? o.scene_path : o.mesh_path);
   std::set<std::string> names;
   for (const auto& o : s.objects)
     if (!names.insert(o.name).second) return MakeError(ErrorCode::kInvalidArgument, "duplicate object name '" + o.name + "'");
@@ -221,18 +231,69 @@ Expected<Suite> LoadSuite(const std::string& path, const std::string& asset_dir)
   return s;
 }
 
+namespace {
+
+// `path` relative to `dir` when inside it ("" otherwise).
+std::string RelativeInside(const std::string& path, const std::string& dir) {
+  if (dir.empty() || path.empty()) return "";
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path d = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) return "";
+  const fs::path rel = p.lexically_relative(d);
+  if (rel.empty() || *rel.begin() == "..") return "";
+  return rel.generic_string();
+}
+
+std::string SuiteFolder(const Suite& s) {
+  return s.source.empty() ? "" : fs::path(s.source).parent_path().string();
+}
+
+}  // namespace
+
+RecordedPath RecordPath(const std::string& path, const Suite& suite) {
+  if (auto rel = RelativeInside(path, suite.asset_dir); !rel.empty()) return {rel, "assets"};
+  const std::string folder = SuiteFolder(suite);
+  if (auto rel = RelativeInside(path, folder.empty() ? "." : folder); !rel.empty() && !folder.empty())
+    return {rel, "suite"};
+  return {path, ""};
+}
+
+std::string RecordedSuiteFolder(const nlohmann::json& j, const std::string& asset_dir) {
+  const std::string source = j.value("source", "");
+  if (source.empty()) return "";
+  const fs::path p = j.value("source_root", "") == "assets" ? fs::path(asset_dir) / source : fs::path(source);
+  return p.parent_path().string();
+}
+
 nlohmann::json ToJson(const Suite& s) {
   nlohmann::json j;
   j["name"] = s.name;
-  j["source"] = s.source;
+  // The suite file itself: relative to the assets when bundled.
+  if (auto rel = RelativeInside(s.source, s.asset_dir); !rel.empty()) {
+    j["source"] = rel;
+    j["source_root"] = "assets";
+  } else {
+    std::error_code ec;
+    j["source"] = s.source.empty() ? "" : fs::absolute(s.source, ec).lexically_normal().string();
+  }
   j["objects"] = nlohmann::json::array();
   for (const auto& o : s.objects) {
     nlohmann::json e = {{"name", o.name}, {"scale", o.scale}};
-    if (!o.mesh_path.empty()) e["mesh"] = o.mesh_path;
-    if (!o.scene_path.empty()) e["scene"] = o.scene_path;
+    const RecordedPath rp = RecordPath(o.mesh_path.empty() ? o.scene_path : o.mesh_path, s);
+    e[o.mesh_path.empty() ? "scene" : "mesh"] = rp.path;
+    if (!rp.root.empty()) e["root"] = rp.root;
+    e["file_hash"] = o.file_hash;
     j["objects"].push_back(e);
   }
-  j["grippers"] = s.grippers;
+  // Gripper profile paths (not bundled names) as recorded paths relative to the suite.
+  j["grippers"] = nlohmann::json::array();
+  for (const auto& g : s.grippers) {
+    const bool is_path = g.find('/') != std::string::npos;
+    const std::string rel = is_path ? RelativeInside(g, SuiteFolder(s)) : "";
+    std::error_code ec;
+    j["grippers"].push_back(!is_path ? g : !rel.empty() ? rel : fs::absolute(g, ec).lexically_normal().string());
+  }
   j["grasps_per_object"] = s.grasps_per_object;
   j["candidates"] = s.candidates;
   j["strategy"] = s.strategy;

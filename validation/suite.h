@@ -17,6 +17,7 @@ struct SuiteObject {
   std::string mesh_path;   // resolved absolute or working-folder-relative path ("" if scene)
   std::string scene_path;  // scene JSON (planner/scene.h), "" if mesh
   double scale = 1.0;      // loader scale to metres
+  std::string file_hash;   // FNV-1a of the mesh (or scene) file's bytes when the suite was read
 };
 
 struct Suite {
@@ -36,6 +37,9 @@ struct Suite {
   int image_width = 320, image_height = 240;  // px, snapshots
   int bootstrap_samples = 1000;          // statistics: resamples per interval
   int reliability_bins = 5;
+  // The asset folder the suite was read with: bundled objects are recorded relative to it.
+  // Not part of the recorded suite (another clone has its own).
+  std::string asset_dir;
 };
 
 // One unit of work: an object with a gripper. Units are the grain of sharding and resume.
@@ -58,16 +62,32 @@ Expected<Shard> ParseShard(const std::string& text);
 // assets/objects/ when there is no index) with both bundled grippers.
 Expected<Suite> DefaultSuite(const std::string& asset_dir);
 
-// Loads a suite file (JSON). Relative paths resolve against the suite file's folder; the
-// object list may be "bundled" for the bundled objects. Errors: kFileNotFound,
+// Loads a suite file (JSON). Relative paths resolve against the suite file's folder, or the
+// asset folder for an object with "root": "assets"; the object list may be "bundled" for the
+// bundled objects. Errors: kFileNotFound,
 // kUnreadableFormat, kInvalidArgument (unknown keys, duplicate names, bad values).
 Expected<Suite> LoadSuite(const std::string& path, const std::string& asset_dir);
 
 // Suite from a JSON value; base_dir resolves relative paths.
 Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir);
 
-// Complete, resolved form (what summary.json records, and what merge checks shards against).
+// A path as results record it, so that they reproduce from another clone: relative to the
+// asset folder (root "assets") when inside it, else relative to the suite file's folder
+// (root "suite") when inside that, else as given (root "").
+struct RecordedPath {
+  std::string path;
+  std::string root;  // "assets", "suite" or ""
+};
+RecordedPath RecordPath(const std::string& path, const Suite& suite);
+
+// Complete form (what run.json and summary.json record, and what merge checks shards
+// against): object paths as RecordPath gives them, with each file's content hash. It reads
+// back with SuiteFromJson(j, folder of the suite file, asset folder).
 nlohmann::json ToJson(const Suite& suite);
+
+// The folder recorded suite paths with root "suite" resolve against: the suite file's folder
+// (its recorded "source", itself relative to asset_dir when "source_root" is "assets").
+std::string RecordedSuiteFolder(const nlohmann::json& recorded_suite, const std::string& asset_dir);
 
 // Every unit in order; then the ones of a shard: unit i belongs to shard i mod N.
 std::vector<SuiteUnit> SuiteUnits(const Suite& suite);

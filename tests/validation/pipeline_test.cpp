@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -75,6 +76,15 @@ TEST(Pipeline, KilledRunResumesWithoutRedoingTrials) {
     GTEST_SKIP() << "the run finished before it could be killed (" << kept << " of " << total << " trials)";
   ASSERT_GT(kept, 0);
   EXPECT_FALSE(fs::exists(dir + "/summary.json"));
+  // Plans that finished before the kill (planned.json, written last by planning) must be
+  // reloaded, not redone: planning again would rewrite them (they hold the plan's time).
+  std::map<std::string, std::string> plans_before;
+  for (const char* object : {"box", "cylinder", "sphere"}) {
+    const std::string key = std::string(object) + "__parallel_jaw";
+    if (fs::exists(dir + "/units/" + key + "/planned.json") && !fs::exists(dir + "/units/" + key + ".json"))
+      plans_before[key] = ReadAll(dir + "/units/" + key + "/planned.json");
+  }
+  EXPECT_FALSE(plans_before.empty()) << "the kill should leave a planned, unfinished unit";
   // A plain rerun into an unfinished folder is refused: it would lose the kept trials.
   EXPECT_EQ(Tool("run " + suite + " --out " + dir + " --progress none"), 2);
 
@@ -84,6 +94,8 @@ TEST(Pipeline, KilledRunResumesWithoutRedoingTrials) {
   // Finished trials are kept byte for byte, and none is simulated twice.
   EXPECT_EQ(after.substr(0, before.size()), before);
   EXPECT_EQ(Lines(after), total);
+  for (const auto& [key, text] : plans_before)
+    EXPECT_EQ(ReadAll(dir + "/units/" + key + "/planned.json"), text) << key << " was planned again";
   EXPECT_EQ(ReadAll(root + "/whole/trials.csv"), ReadAll(dir + "/trials.csv"));
   EXPECT_EQ(SummaryWithoutTiming(root + "/whole"), SummaryWithoutTiming(dir));
   fs::remove_all(root);

@@ -171,22 +171,40 @@ TEST(Resume, AKilledRunKeepsItsTrialsAndResumesWithoutRedoingThem) {
   ASSERT_GT(kept, 0);
   ASSERT_LT(kept, total);
   EXPECT_FALSE(fs::exists(fs::path(dir) / "summary.json"));
+  // Units planned but not finished at the kill, and units never planned.
+  int planned_unfinished = 0, unplanned = 0;
+  for (const auto& u : SuiteUnits(suite)) {
+    const bool finished = fs::exists(fs::path(dir) / "units" / (u.key + ".json"));
+    const bool planned = fs::exists(fs::path(dir) / "units" / u.key / "planned.txt");
+    planned_unfinished += planned && !finished;
+    unplanned += !planned && !finished;
+  }
+  ASSERT_GT(planned_unfinished, 0) << "the kill should leave a planned, unfinished unit";
 
-  std::atomic<int> simulated{0};
+  std::atomic<int> simulated{0}, replanned{0}, reloaded{0};
   RunOptions o;
   o.out_dir = dir;
   o.jobs = 2;
   o.resume = true;
-  auto r = RunSuite(suite, SyntheticPipeline({0, &simulated}), o);
+  SyntheticOptions counting;
+  counting.simulated = &simulated;
+  counting.planned = &replanned;
+  counting.reloaded = &reloaded;
+  auto r = RunSuite(suite, SyntheticPipeline(counting), o);
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   EXPECT_EQ(simulated.load(), total - kept);  // only the missing trials ran
+  EXPECT_EQ(reloaded.load(), planned_unfinished);  // finished plans are reused...
+  EXPECT_EQ(replanned.load(), unplanned);          // ...and only the others are planned
   EXPECT_EQ(ReadAll(reference + "/trials.csv"), ReadAll(dir + "/trials.csv"));
   EXPECT_EQ(SummaryWithoutTiming(reference), SummaryWithoutTiming(dir));
   // Resuming a finished run does nothing more.
   simulated = 0;
-  auto again = RunSuite(suite, SyntheticPipeline({0, &simulated}), o);
+  replanned = 0;
+  reloaded = 0;
+  auto again = RunSuite(suite, SyntheticPipeline(counting), o);
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(simulated.load(), 0);
+  EXPECT_EQ(replanned.load() + reloaded.load(), 0);
   // A different suite may not resume this folder.
   Suite other = suite;
   other.seed += 1;

@@ -55,15 +55,76 @@ TEST(Suite, BadSuitesGetNamedErrors) {
   fs::remove_all(dir);
 }
 
+// Results must reproduce from another clone: the recorded suite holds no path of this
+// clone, and it reads back against another asset folder to the same suite and hashes.
+TEST(Suite, RecordedSuiteIsRelativeToTheAssetsAndReadsBackInAnotherClone) {
+  auto s = LoadSuite(kAssets + "/suites/default.json", kAssets);
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  const nlohmann::json recorded = ToJson(*s);
+  EXPECT_EQ(recorded.dump().find(GRASPCHECK_SOURCE_DIR), std::string::npos) << recorded.dump(1);
+  EXPECT_EQ(recorded["source"], "suites/default.json");
+  EXPECT_EQ(recorded["source_root"], "assets");
+  for (const auto& o : recorded["objects"]) {
+    EXPECT_EQ(o["root"], "assets") << o.dump();
+    EXPECT_EQ(o["mesh"].get<std::string>().rfind("objects/", 0), 0u) << o.dump();
+    EXPECT_EQ(o["file_hash"].get<std::string>().size(), 16u) << o.dump();
+  }
+  // "Another clone": a copy of the assets elsewhere.
+  const fs::path clone = fs::temp_directory_path() / ("suite_clone_" + std::to_string(::getpid()));
+  fs::remove_all(clone);
+  fs::create_directories(clone / "assets");
+  fs::copy(kAssets + "/objects", clone / "assets" / "objects", fs::copy_options::recursive);
+  fs::copy(kAssets + "/suites", clone / "assets" / "suites", fs::copy_options::recursive);
+  const std::string other_assets = (clone / "assets").string();
+  auto back = SuiteFromJson(recorded, RecordedSuiteFolder(recorded, other_assets), other_assets);
+  ASSERT_TRUE(back.ok()) << back.error().ToString();
+  ASSERT_EQ(back->objects.size(), s->objects.size());
+  for (size_t k = 0; k < s->objects.size(); ++k) {
+    EXPECT_EQ(back->objects[k].mesh_path.rfind(other_assets, 0), 0u) << back->objects[k].mesh_path;
+    EXPECT_TRUE(fs::exists(back->objects[k].mesh_path));
+    EXPECT_EQ(back->objects[k].file_hash, s->objects[k].file_hash);
+  }
+  back->source = other_assets + "/suites/default.json";
+  EXPECT_EQ(ToJson(*back).dump(), recorded.dump());
+  // A changed mesh changes the recorded suite (so resume and merge refuse to mix them).
+  WriteFileAtomic(back->objects[0].mesh_path, ReadFile(back->objects[0].mesh_path).value() + "# edited\n");
+  auto edited = SuiteFromJson(recorded, RecordedSuiteFolder(recorded, other_assets), other_assets);
+  ASSERT_TRUE(edited.ok());
+  edited->source = back->source;
+  EXPECT_NE(ToJson(*edited).dump(), recorded.dump());
+  fs::remove_all(clone);
+}
+
+// A user's suite records its meshes relative to the suite file.
+TEST(Suite, UserMeshesAreRecordedRelativeToTheSuiteFile) {
+  const fs::path dir = fs::temp_directory_path() / ("suite_user_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "meshes");
+  fs::copy_file(kAssets + "/objects/box.obj", dir / "meshes" / "box.obj");
+  WriteFileAtomic((dir / "s.json").string(), "{\"objects\": [\"meshes/box.obj\"], \"grippers\": [\"parallel_jaw\"]}");
+  auto s = LoadSuite((dir / "s.json").string(), kAssets);
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
+  const nlohmann::json recorded = ToJson(*s);
+  EXPECT_EQ(recorded["objects"][0]["mesh"], "meshes/box.obj");
+  EXPECT_EQ(recorded["objects"][0]["root"], "suite");
+  EXPECT_EQ(recorded["objects"][0]["file_hash"], HashFileHex(kAssets + "/objects/box.obj"));
+  auto back = SuiteFromJson(recorded, RecordedSuiteFolder(recorded, kAssets), kAssets);
+  ASSERT_TRUE(back.ok()) << back.error().ToString();
+  EXPECT_TRUE(fs::equivalent(back->objects[0].mesh_path, dir / "meshes" / "box.obj"));
+  fs::remove_all(dir);
+}
+
 TEST(Suite, UnitSeedsDependOnTheKeyNotTheOrder) {
   Suite a;
-  a.objects = {{"box", "box.obj", "", 1}, {"mug", "mug.obj", "", 1}};
+  a.objects = {{"box", "box.obj", "", 1, ""}, {"mug", "mug.obj", "", 1, ""}};
   Suite b = a;
   std::swap(b.objects[0], b.objects[1]);
   const auto ua = SuiteUnits(a), ub = SuiteUnits(b);
   for (const auto& u : ua)
     for (const auto& v : ub)
-      if (u.key == v.key) EXPECT_EQ(u.seed, v.seed);
+      if (u.key == v.key) {
+        EXPECT_EQ(u.seed, v.seed);
+      }
 }
 
 }  // namespace

@@ -32,19 +32,38 @@ struct SyntheticOptions {
   int sleep_ms = 0;                 // per trial, to make kills and parallel speed observable
   std::atomic<int>* simulated = nullptr;  // counts simulate calls
   bool images = false;
+  std::atomic<int>* planned = nullptr;    // counts plan calls
+  std::atomic<int>* reloaded = nullptr;   // counts plans reloaded by load_plan
 };
+
+// The synthetic plan of a unit (what plan computes and load_plan reads back).
+inline PlannedUnit SyntheticPlan(const Suite& suite, const SuiteUnit& u) {
+  PlannedUnit pu;
+  std::mt19937_64 rng(u.seed);
+  const int n = 2 + static_cast<int>(rng() % static_cast<uint64_t>(suite.grasps_per_object - 1));
+  for (int k = 0; k < n; ++k) pu.grasp_ids.push_back(3 * k + 1);
+  pu.info.plan = {{"candidates", suite.candidates}, {"inputs", {{"mesh_hash", HashStringHex(u.object.name)}}}};
+  return pu;
+}
 
 inline Pipeline SyntheticPipeline(SyntheticOptions opt = {}) {
   Pipeline p;
   p.description = "synthetic (tests only)";
-  p.plan = [](const Suite& suite, const SuiteUnit& u, const std::string&, const std::string&) -> Expected<PlannedUnit> {
+  // The plan leaves a marker, as the real one leaves planned.json; load_plan finds it.
+  p.plan = [opt](const Suite& suite, const SuiteUnit& u, const std::string& out,
+                 const std::string& unit_dir) -> Expected<PlannedUnit> {
+    if (opt.planned) ++*opt.planned;
     if (u.object.name == "bad_mesh") return MakeError(ErrorCode::kEmptyMesh, "synthetic: no triangles");
-    PlannedUnit pu;
-    std::mt19937_64 rng(u.seed);
-    const int n = 2 + static_cast<int>(rng() % static_cast<uint64_t>(suite.grasps_per_object - 1));
-    for (int k = 0; k < n; ++k) pu.grasp_ids.push_back(3 * k + 1);
-    pu.info.plan = {{"candidates", suite.candidates}, {"inputs", {{"mesh_hash", HashStringHex(u.object.name)}}}};
-    return pu;
+    std::filesystem::create_directories(std::filesystem::path(out) / unit_dir);
+    WriteFileAtomic((std::filesystem::path(out) / unit_dir / "planned.txt").string(), u.key);
+    return SyntheticPlan(suite, u);
+  };
+  p.load_plan = [opt](const Suite& suite, const SuiteUnit& u, const std::string& out,
+                      const std::string& unit_dir) -> Expected<PlannedUnit> {
+    auto marker = ReadFile((std::filesystem::path(out) / unit_dir / "planned.txt").string());
+    if (!marker || *marker != u.key) return MakeError(ErrorCode::kFileNotFound, "not planned before");
+    if (opt.reloaded) ++*opt.reloaded;
+    return SyntheticPlan(suite, u);
   };
   p.simulate = [opt](const Suite& suite, const SuiteUnit& u, const PlannedUnit&, int gid, const std::string& out,
                      const std::string& unit_dir) {
@@ -95,7 +114,7 @@ inline Suite SyntheticSuite() {
   Suite s;
   s.name = "synthetic";
   for (const char* n : {"box", "mug", "bad_mesh", "glass", "blowup", "bottle"})
-    s.objects.push_back({n, std::string("/nonexistent/") + n + ".obj", "", 1.0});
+    s.objects.push_back({n, std::string("/nonexistent/") + n + ".obj", "", 1.0, ""});
   s.grippers = {"parallel_jaw", "three_contact"};
   s.grasps_per_object = 9;
   s.protocols = {"close", "gravity6", "shake", "wrench"};

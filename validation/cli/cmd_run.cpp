@@ -23,6 +23,7 @@ void PrintHelp() {
   std::printf(
       "usage: graspcheck run [SUITE] [--out DIR] [--jobs N] [--shard K/N] [--resume DIR]\n"
       "                      [--overwrite] [--progress bar|lines|none] [--progress-period S] [--strict]\n"
+      "                      [--trace FILE]\n"
       "       graspcheck run --report-only DIR\n\n"
       "Plans, simulates and renders every object x gripper of SUITE, then writes one results folder:\n"
       "summary.json, trials.csv, junit.xml, report.html (docs/suite.md).\n"
@@ -35,6 +36,8 @@ void PrintHelp() {
       "  --overwrite      replace an unfinished run in --out instead of refusing\n"
       "  --progress       bar (default on a terminal), lines (default otherwise) or none\n"
       "  --strict         exit 1 when an object failed (bad mesh, no grasp, simulation blow-up)\n"
+      "  --trace FILE     write the schedule (every task, worker, wall and CPU time) as Chrome\n"
+      "                   trace-event JSON, for chrome://tracing or ui.perfetto.dev\n"
       "  --report-only    rewrite summary, CSV, JUnit and report of DIR from its trials\n",
       kDefaultOut);
 }
@@ -56,7 +59,7 @@ int RunRun(const std::vector<std::string>& argv) {
   }
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (auto u = args.Unknown({"help", "out", "jobs", "shard", "resume", "overwrite", "progress", "progress-period",
-                             "strict", "report-only"});
+                             "strict", "report-only", "trace"});
       !u.empty())
     return Fail(kExitUsage, u);
   if (args.positional().size() > 1) return Fail(kExitUsage, "run takes at most one SUITE");
@@ -76,6 +79,7 @@ int RunRun(const std::vector<std::string>& argv) {
 
   RunOptions options;
   options.jobs = static_cast<int>(jobs);
+  options.trace_path = args.Get("trace", "");
   if (args.Has("shard")) {
     auto s = ParseShard(args.Get("shard"));
     if (!s) return Fail(kExitUsage, s.error().message);
