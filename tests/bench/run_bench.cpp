@@ -49,7 +49,7 @@ BENCHMARK(BM_Agreement)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 void BM_HarnessOverheadPerTrial(benchmark::State& state) {
   Suite suite;
   suite.name = "overhead";
-  for (int i = 0; i < 10; ++i) suite.objects.push_back({"o" + std::to_string(i), "/dev/null", "", 1.0});
+  for (int i = 0; i < 10; ++i) suite.objects.push_back({"o" + std::to_string(i), "/dev/null", "", 1.0, ""});
   suite.grippers = {"g"};
   suite.bootstrap_samples = 0;
   Pipeline p;
