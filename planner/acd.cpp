@@ -33,6 +33,8 @@ constexpr double kConvexTolRel = 1e-9;
 constexpr double kCoveredShare = 0.99;
 // Notches whose concavity is within this fraction of the worst are cut candidates together.
 constexpr double kNotchTie = 0.05;
+// A face centroid this close to a hull plane (fraction of the pocket tolerance) lies on it.
+constexpr double kOnHullRel = 1e-6;
 // Two candidate planes are the same when their unit normals differ by less than this (squared).
 constexpr double kSamePlaneNormal2 = 1e-18;
 // A part thinner than this fraction of the object's diagonal (volume over cap area) is a sliver.
@@ -75,6 +77,9 @@ struct HalfEdges {
 };
 
 Vec3 FaceNormal(const TriangleMesh& m, int f) { return TriangleNormal(m, f); }
+
+// FindNotches with the unit face normals already computed.
+std::vector<Notch> FindNotchesWithNormals(const TriangleMesh& mesh, const std::vector<Vec3>& normals, double angle_tol_deg);
 
 int ThirdVertex(const Eigen::Vector3i& t, int a, int b) {
   for (int k = 0; k < 3; ++k) if (t[k] != a && t[k] != b) return t[k];
@@ -126,6 +131,7 @@ TriangleMesh Compact(const std::vector<Vec3>& vertices, const std::vector<Eigen:
 struct HullPlane {
   Vec3 n;
   double d;
+  int tri;  // hull triangle
 };
 
 std::vector<HullPlane> HullPlanes(const TriangleMesh& hull) {
@@ -134,7 +140,7 @@ std::vector<HullPlane> HullPlanes(const TriangleMesh& hull) {
   for (size_t f = 0; f < hull.triangles.size(); ++f) {
     const Vec3 n = FaceNormal(hull, static_cast<int>(f));
     if (n.squaredNorm() == 0) continue;
-    planes.push_back({n, n.dot(hull.vertices[hull.triangles[f][0]])});
+    planes.push_back({n, n.dot(hull.vertices[hull.triangles[f][0]]), static_cast<int>(f)});
   }
   return planes;
 }
@@ -156,32 +162,68 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
   if (!hull) return hull.error();
   an.hull = std::move(*hull);
   an.hull_volume = MeshVolume(an.hull);
-  an.notches = FindNotches(mesh, params.notch_angle_deg);
+  std::vector<Vec3> normals(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
+  an.notches = FindNotchesWithNormals(mesh, normals, params.notch_angle_deg);
   const std::vector<HullPlane> planes = HullPlanes(an.hull);
   const double cos_tol = std::cos(params.pocket_angle_tol_deg * M_PI / 180.0);
 
   // Pockets: faces not on the hull (a vertex farther than pocket_tol from the hull boundary, or
   // the face turned away from the nearest hull plane by more than the angle tolerance).
   std::vector<double> vdist(mesh.vertices.size());
-  for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& h : planes) best = std::min(best, h.d - h.n.dot(mesh.vertices[v]));
-    vdist[v] = std::max(0.0, best);
+  // Only "vdist <= pocket_tol" is used, and depth below the hull is 1-Lipschitz: a vertex whose
+  // face-neighbour is deeper than pocket_tol plus their distance is deeper than pocket_tol
+  // without a scan (vdist then holds that lower bound); a scan stops once a plane is within.
+  std::vector<char> done(mesh.vertices.size(), 0);
+  size_t last_plane = 0;  // the plane that last put a vertex on the hull: neighbours share it
+  auto scan = [&](int v) {
+    const Vec3& p = mesh.vertices[v];
+    double best = planes.empty() ? std::numeric_limits<double>::infinity() : planes[last_plane].d - planes[last_plane].n.dot(p);
+    for (size_t h = 0; h < planes.size() && best > pocket_tol; ++h) {
+      const double dist = planes[h].d - planes[h].n.dot(p);
+      if (dist < best) {
+        best = dist;
+        if (best <= pocket_tol) last_plane = h;
+      }
+    }
+    return std::max(0.0, best);
+  };
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = t[k];
+      if (done[v]) continue;
+      double bound = -1;
+      for (int j = 0; j < 3; ++j) {
+        const int u = t[j];
+        if (u != v && done[u]) bound = std::max(bound, vdist[u] - (mesh.vertices[u] - mesh.vertices[v]).norm());
+      }
+      vdist[v] = bound > pocket_tol ? bound : scan(v);
+      done[v] = 1;
+    }
   }
   std::vector<char> pocket(mesh.triangles.size(), 0);
   std::vector<int> face_plane(mesh.triangles.size(), -1);
+  int last_h = -1;
+  const double on_hull = kOnHullRel * pocket_tol;
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
     if (std::max({vdist[t[0]], vdist[t[1]], vdist[t[2]]}) > pocket_tol) { pocket[f] = 1; continue; }
     const Vec3 c = (mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0;
-    const Vec3 n = FaceNormal(mesh, static_cast<int>(f));
+    const Vec3& n = normals[f];
     int best_h = -1;
     double best = std::numeric_limits<double>::infinity();
-    for (size_t h = 0; h < planes.size(); ++h) {
-      if (planes[h].n.dot(n) < cos_tol) continue;
+    auto visit = [&](size_t h) {
+      if (planes[h].n.dot(n) < cos_tol) return;
       const double dist = planes[h].d - planes[h].n.dot(c);
       if (dist < best) { best = dist; best_h = static_cast<int>(h); }
+    };
+    // The previous face's plane first: a centroid on it (within kOnHullRel) ends the search;
+    // any other plane that close is coplanar with it, in the same group.
+    if (last_h >= 0) visit(last_h);
+    if (!(best <= on_hull)) {
+      for (size_t h = 0; h < planes.size(); ++h) visit(h);
     }
+    if (best_h >= 0) last_h = best_h;
     if (best_h < 0 || best > pocket_tol) { pocket[f] = 1; continue; }
     face_plane[f] = best_h;
   }
@@ -205,25 +247,20 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
     }
     group_area.assign(next, 0.0);
     group_covered.assign(next, 0.0);
-    int k = 0;
-    for (size_t f = 0; f < an.hull.triangles.size(); ++f) {
-      if (FaceNormal(an.hull, static_cast<int>(f)).squaredNorm() == 0) continue;
-      group_area[group[k]] += TriangleArea(an.hull, static_cast<int>(f));
-      ++k;
-    }
+    for (const auto& h : planes) group_area[group[&h - planes.data()]] += TriangleArea(an.hull, h.tri);
     for (size_t f = 0; f < mesh.triangles.size(); ++f) {
       if (face_plane[f] < 0) continue;
-      const double cosang = FaceNormal(mesh, static_cast<int>(f)).dot(planes[face_plane[f]].n);
+      const double cosang = normals[f].dot(planes[face_plane[f]].n);
       group_covered[group[face_plane[f]]] += TriangleArea(mesh, static_cast<int>(f)) * cosang;
     }
   }
   std::vector<int> bridges;  // hull triangle indices
-  {
-    int k = 0;
-    for (size_t f = 0; f < an.hull.triangles.size(); ++f) {
-      if (FaceNormal(an.hull, static_cast<int>(f)).squaredNorm() == 0) continue;
-      const int g = group[k++];
-      if (group_covered[g] < kCoveredShare * group_area[g]) bridges.push_back(static_cast<int>(f));
+  std::vector<const HullPlane*> bridge_planes;
+  for (size_t h = 0; h < planes.size(); ++h) {
+    const int g = group[h];
+    if (group_covered[g] < kCoveredShare * group_area[g]) {
+      bridges.push_back(planes[h].tri);
+      bridge_planes.push_back(&planes[h]);
     }
   }
   an.bridge_facets = static_cast<int>(bridges.size());
@@ -243,11 +280,12 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
   }
 
   // Concavity of each notch.
+  size_t last_bridge = 0;
   for (auto& notch : an.notches) {
     if (!pocket[notch.face0] && !pocket[notch.face1]) { notch.concavity = 0; continue; }
     const Vec3& m = notch.p_OM_O;
     if (params.measure == ConcavityMeasure::kHullDepth) {
-      Vec3 dir = FaceNormal(mesh, notch.face0) + FaceNormal(mesh, notch.face1);
+      Vec3 dir = normals[notch.face0] + normals[notch.face1];
       if (dir.squaredNorm() < 1e-24) { notch.concavity = 0; continue; }
       dir.normalize();
       double t_exit = std::numeric_limits<double>::infinity();
@@ -257,14 +295,19 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
       }
       notch.concavity = std::isfinite(t_exit) ? std::max(0.0, t_exit) : 0.0;
     } else {
+      // Exact minimum over the bridges; the last winner is tried first so the plane-distance
+      // bound prunes most of the others (neighbouring notches share their nearest bridge).
       auto bridge_distance = [&](const Vec3& p) {
         double best = std::numeric_limits<double>::infinity();
-        for (int f : bridges) {
-          const auto& t = an.hull.triangles[f];
-          const Vec3 n = FaceNormal(an.hull, f);
-          if (std::abs(n.dot(p - an.hull.vertices[t[0]])) >= best) continue;  // plane distance bounds it
-          best = std::min(best, PointTriangleDistance(p, an.hull.vertices[t[0]], an.hull.vertices[t[1]], an.hull.vertices[t[2]]));
-        }
+        auto visit = [&](size_t i) {
+          const HullPlane& h = *bridge_planes[i];
+          if (std::abs(h.d - h.n.dot(p)) >= best) return;  // plane distance bounds it
+          const auto& t = an.hull.triangles[h.tri];
+          const double dist = PointTriangleDistance(p, an.hull.vertices[t[0]], an.hull.vertices[t[1]], an.hull.vertices[t[2]]);
+          if (dist < best) { best = dist; last_bridge = i; }
+        };
+        if (last_bridge < bridge_planes.size()) visit(last_bridge);
+        for (size_t i = 0; i < bridge_planes.size(); ++i) visit(i);
         return std::isfinite(best) ? best : 0.0;
       };
       notch.concavity = bridge_distance(m);
@@ -284,8 +327,30 @@ struct CutEstimate {
   double below_volume = 0;
 };
 
-CutEstimate EstimateCut(const TriangleMesh& m, const CutPlane& plane, const Vec3& p_on_plane, double eps) {
+// Per-face terms of the area and volume sums about the mesh's first vertex o, so a face wholly on
+// one side costs two additions: with a' = a - o, N = (b' - a') x (c' - a'), T = a' . (b' x c'),
+// the volume term about q = p - o is T - q . N.
+struct FaceTerms {
+  Vec3 origin = Vec3::Zero();
+  std::vector<Vec3> n;
+  std::vector<double> t;
+  explicit FaceTerms(const TriangleMesh& m) {
+    if (!m.vertices.empty()) origin = m.vertices[0];
+    n.resize(m.triangles.size());
+    t.resize(m.triangles.size());
+    for (size_t f = 0; f < m.triangles.size(); ++f) {
+      const auto& tri = m.triangles[f];
+      const Vec3 a = m.vertices[tri[0]] - origin, b = m.vertices[tri[1]] - origin, c = m.vertices[tri[2]] - origin;
+      n[f] = (b - a).cross(c - a);
+      t[f] = a.dot(b.cross(c));
+    }
+  }
+};
+
+CutEstimate EstimateCut(const TriangleMesh& m, const FaceTerms& terms, const CutPlane& plane, const Vec3& p_on_plane, double eps) {
   CutEstimate est;
+  Vec3 whole_n = Vec3::Zero();  // sums of the terms of the faces wholly below
+  double whole_t = 0;
   const size_t nv = m.vertices.size();
   thread_local std::vector<double> s;
   s.resize(nv);
@@ -311,16 +376,15 @@ CutEstimate EstimateCut(const TriangleMesh& m, const CutPlane& plane, const Vec3
     const bool any_neg = s0 < 0 || s1 < 0 || s2 < 0;
     Vec3 pts[4];
     if (!any_pos && !any_neg) {
-      const Vec3 n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-      if (n.dot(plane.normal) > 0) {
-        pts[0] = m.vertices[t[0]]; pts[1] = m.vertices[t[1]]; pts[2] = m.vertices[t[2]];
-        add_poly(pts, 3);
+      if (terms.n[f].dot(plane.normal) > 0) {
+        whole_n += terms.n[f];
+        whole_t += terms.t[f];
       }
       continue;
     }
     if (!any_pos) {
-      pts[0] = m.vertices[t[0]]; pts[1] = m.vertices[t[1]]; pts[2] = m.vertices[t[2]];
-      add_poly(pts, 3);
+      whole_n += terms.n[f];
+      whole_t += terms.t[f];
       continue;
     }
     if (!any_neg) continue;
@@ -334,6 +398,8 @@ CutEstimate EstimateCut(const TriangleMesh& m, const CutPlane& plane, const Vec3
     }
     add_poly(pts, n);
   }
+  area_vec += whole_n;
+  vol6 += whole_t - (p_on_plane - terms.origin).dot(whole_n);
   est.cap_area = std::max(0.0, -0.5 * area_vec.dot(plane.normal));
   est.below_volume = vol6 / 6.0;
   return est;
@@ -487,11 +553,17 @@ double MeshVolume(const TriangleMesh& mesh) {
 }
 
 std::vector<Notch> FindNotches(const TriangleMesh& mesh, double angle_tol_deg) {
+  std::vector<Vec3> normals(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
+  return FindNotchesWithNormals(mesh, normals, angle_tol_deg);
+}
+
+namespace {
+
+std::vector<Notch> FindNotchesWithNormals(const TriangleMesh& mesh, const std::vector<Vec3>& normals, double angle_tol_deg) {
   std::vector<Notch> notches;
   const HalfEdges he(mesh);
   const double sin_tol = std::sin(angle_tol_deg * M_PI / 180.0);
-  std::vector<Vec3> normals(mesh.triangles.size());
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
   for (const auto& [key, fc] : he.entries) {
     const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
     if (a > b) continue;  // each undirected edge once
@@ -512,6 +584,8 @@ std::vector<Notch> FindNotches(const TriangleMesh& mesh, double angle_tol_deg) {
   }
   return notches;
 }
+
+}  // namespace
 
 std::vector<TriangleMesh> ConnectedComponents(const TriangleMesh& mesh) {
   const size_t nf = mesh.triangles.size();
@@ -732,6 +806,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
   std::vector<Vec3> axes, object_axes;
   Vec3 centroid = Vec3::Zero(), object_centroid = Vec3::Zero();
   PrincipalAxes(mesh, &centroid, &axes);
+  const FaceTerms terms(mesh);
   if (params.family == CutFamily::kAxes) PrincipalAxes(d->nodes[0].mesh_O, &object_centroid, &object_axes);
   // Groups of notches to cut through, tried in order: first every notch whose concavity ties
   // with the worst (within kNotchTie: on a triangulated ring the worst "notch" is often a
@@ -750,7 +825,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
     if (chosen || fallback) break;
     // A notch within tolerance is still cut when the component is concave by its bridges.
     if (group.front()->concavity <= d->lambda_used && top.front().concavity > d->lambda_used) continue;
-    struct Candidate { CutPlane plane; double score; double area; int index; const Notch* notch; };
+    struct Candidate { CutPlane plane; double score; double area; double below; int index; const Notch* notch; };
     std::vector<Candidate> cands;
     for (const Notch* np : group) {
       const Notch& notch = *np;
@@ -770,6 +845,13 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
               nrm.normalize();
               planes.push_back({nrm, nrm.dot(notch.p_OM_O)});
             }
+            {  // and through the component's centroid: normal to the axis, and the meridian plane
+              for (Vec3 nrm : {a, Vec3(a.cross(centroid - object_centroid))}) {
+                if (nrm.squaredNorm() < 1e-12) continue;
+                nrm.normalize();
+                planes.push_back({nrm, nrm.dot(centroid)});
+              }
+            }
           }
         }
       }
@@ -783,21 +865,22 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
           }
         }
         if (seen) continue;
-        const CutEstimate est = EstimateCut(mesh, planes[k], notch.p_OM_O, eps);
+        const CutEstimate est = EstimateCut(mesh, terms, planes[k], notch.p_OM_O, eps);
         ++it.planes_evaluated;
         const double frac = est.below_volume / vol;
         const double minfrac = std::min(frac, 1 - frac);
         if (!(minfrac > kMinSplitFraction) || !(est.cap_area > 0)) continue;  // does not split
         double score = est.cap_area;
         if (params.criterion != CutCriterion::kSmallestCut) score = est.cap_area / std::sqrt(minfrac);
-        cands.push_back({planes[k], score, est.cap_area, static_cast<int>(k), np});
+        cands.push_back({planes[k], score, est.cap_area, est.below_volume, static_cast<int>(k), np});
       }
     }
     std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.score < y.score; });
     double best_score = std::numeric_limits<double>::infinity();
     int looked = 0;
-    for (const auto& c : cands) {
-      if (params.criterion == CutCriterion::kLookahead && looked >= params.lookahead_candidates) break;
+    std::vector<const Candidate*> slivers;  // predicted slivers, cut for real only as a fallback
+    // Cuts a candidate for real and checks its parts; records why when it is invalid.
+    auto cut = [&](const Candidate& c) -> std::optional<PlaneSplit> {
       auto split = SplitByPlane(mesh, c.plane);
       std::string why;
       if (!split) {
@@ -814,8 +897,23 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
         char buf[96];
         std::snprintf(buf, sizeof buf, " plane %d (cap %.4g m^2): ", c.index, c.area);
         it.skipped.push_back(Describe(*c.notch) + buf + why);
-        continue;
+        return std::nullopt;
       }
+      return std::move(*split);
+    };
+    for (const auto& c : cands) {
+      if (params.criterion == CutCriterion::kLookahead && looked >= params.lookahead_candidates) break;
+      if (params.criterion != CutCriterion::kLookahead) {
+        // A whole side below the sliver thresholds (from the estimate) makes every part on it a
+        // sliver: skip the real cut unless nothing better turns up.
+        const double side = std::min(c.below, vol - c.below);
+        if (side < params.min_part_share * vol && side < kSliverThickness * d->diagonal * c.area) {
+          slivers.push_back(&c);
+          continue;
+        }
+      }
+      auto split = cut(c);
+      if (!split) continue;
       if (params.criterion != CutCriterion::kLookahead) {
         // A small part that is also thin against the cut (volume / cap area) is a sliver.
         bool sliver = false;
@@ -859,6 +957,15 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
         chosen = std::move(*split);
         chosen_plane = c.plane;
         chosen_analysis = std::move(ans);
+      }
+    }
+    if (!chosen && !fallback) {
+      for (const Candidate* c : slivers) {
+        auto split = cut(*c);
+        if (!split) continue;
+        fallback = std::move(*split);
+        fallback_plane = c->plane;
+        break;
       }
     }
     if (chosen) break;

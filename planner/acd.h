@@ -35,7 +35,8 @@ enum class CutFamily {
   kNotch,  // seed: planes containing the notch edge, sampled across its reflex angle
   kAxes,   // planes through the notch midpoint built from the principal axes of the component and
            // of the whole object: normal to an axis, containing an axis and the edge, containing
-           // the axis line through the centroid (meridian planes: staves of thin-walled shells)
+           // the axis line through the centroid (meridian planes: staves of thin-walled shells);
+           // and through the component's centroid, normal to each axis and meridian
 };
 const char* CutFamilyName(CutFamily f);
 
