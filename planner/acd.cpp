@@ -332,25 +332,22 @@ struct CutEstimate {
 // the volume term about q = p - o is T - q . N.
 struct FaceTerms {
   Vec3 origin = Vec3::Zero();
-  std::vector<Vec3> n;
-  std::vector<double> t;
+  std::vector<Eigen::Vector4d> nt;  // (N, T) per face
   explicit FaceTerms(const TriangleMesh& m) {
     if (!m.vertices.empty()) origin = m.vertices[0];
-    n.resize(m.triangles.size());
-    t.resize(m.triangles.size());
+    nt.resize(m.triangles.size());
     for (size_t f = 0; f < m.triangles.size(); ++f) {
       const auto& tri = m.triangles[f];
       const Vec3 a = m.vertices[tri[0]] - origin, b = m.vertices[tri[1]] - origin, c = m.vertices[tri[2]] - origin;
-      n[f] = (b - a).cross(c - a);
-      t[f] = a.dot(b.cross(c));
+      const Vec3 n = (b - a).cross(c - a);
+      nt[f] << n, a.dot(b.cross(c));
     }
   }
 };
 
 CutEstimate EstimateCut(const TriangleMesh& m, const FaceTerms& terms, const CutPlane& plane, const Vec3& p_on_plane, double eps) {
   CutEstimate est;
-  Vec3 whole_n = Vec3::Zero();  // sums of the terms of the faces wholly below
-  double whole_t = 0;
+  Eigen::Vector4d whole = Eigen::Vector4d::Zero();  // sum of the terms of the faces wholly below
   const size_t nv = m.vertices.size();
   thread_local std::vector<double> s;
   s.resize(nv);
@@ -372,22 +369,14 @@ CutEstimate EstimateCut(const TriangleMesh& m, const FaceTerms& terms, const Cut
   for (size_t f = 0; f < m.triangles.size(); ++f) {
     const auto& t = m.triangles[f];
     const double s0 = s[t[0]], s1 = s[t[1]], s2 = s[t[2]];
-    const bool any_pos = s0 > 0 || s1 > 0 || s2 > 0;
-    const bool any_neg = s0 < 0 || s1 < 0 || s2 < 0;
+    const double hi = std::max(s0, std::max(s1, s2)), lo = std::min(s0, std::min(s1, s2));
+    if (lo >= 0 && hi > 0) continue;  // wholly above
+    if (hi <= 0) {
+      // Wholly below, or on the plane (then below's when it faces +n: the part's top face).
+      if (lo < 0 || terms.nt[f].head<3>().dot(plane.normal) > 0) whole += terms.nt[f];
+      continue;
+    }
     Vec3 pts[4];
-    if (!any_pos && !any_neg) {
-      if (terms.n[f].dot(plane.normal) > 0) {
-        whole_n += terms.n[f];
-        whole_t += terms.t[f];
-      }
-      continue;
-    }
-    if (!any_pos) {
-      whole_n += terms.n[f];
-      whole_t += terms.t[f];
-      continue;
-    }
-    if (!any_neg) continue;
     int n = 0;
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
@@ -398,8 +387,8 @@ CutEstimate EstimateCut(const TriangleMesh& m, const FaceTerms& terms, const Cut
     }
     add_poly(pts, n);
   }
-  area_vec += whole_n;
-  vol6 += whole_t - (p_on_plane - terms.origin).dot(whole_n);
+  area_vec += whole.head<3>();
+  vol6 += whole[3] - (p_on_plane - terms.origin).dot(whole.head<3>());
   est.cap_area = std::max(0.0, -0.5 * area_vec.dot(plane.normal));
   est.below_volume = vol6 / 6.0;
   return est;

@@ -120,9 +120,12 @@ class TriangleBvh {
     for (size_t i = 0; i < tris_.size(); ++i) centroid_[i] = (tris_[i][0] + tris_[i][1] + tris_[i][2]) / 3.0;
     if (!tris_.empty()) Build(0, static_cast<int>(tris_.size()));
   }
-  double Distance(const Vec3& p) const {
+  // Distance from p to the nearest triangle. With `floor`, the search stops as soon as a triangle
+  // within floor is found and returns that (<= floor) distance: exact whenever the result > floor.
+  double Distance(const Vec3& p, double floor = -1) const {
     if (nodes_.empty()) return std::numeric_limits<double>::infinity();
     double best = std::numeric_limits<double>::infinity();
+    const double floor_sq = floor > 0 ? floor * floor : -1;
     int stack[128];
     int top = 0;
     stack[top++] = 0;
@@ -134,6 +137,7 @@ class TriangleBvh {
           const auto& t = tris_[order_[i]];
           best = std::min(best, PointTriangleDistanceSq(p, t[0], t[1], t[2]));
         }
+        if (best <= floor_sq) return std::sqrt(best);
       } else {
         const double dl = BoxDistSq(nodes_[n.left].box, p), dr = BoxDistSq(nodes_[n.right].box, p);
         if (top + 2 > 128) continue;
@@ -306,7 +310,7 @@ double MaxDistanceToSurface(const std::vector<Eigen::Vector3d>& points, const Tr
   const TriangleBvh bvh(Soup(mesh));
   double m = 0;
   for (size_t i = 0; i < points.size(); ++i) {
-    const double dist = bvh.Distance(points[i]);
+    const double dist = bvh.Distance(points[i], m);  // only whether it beats m matters
     if (dist > m) {
       m = dist;
       if (argmax) *argmax = static_cast<int>(i);

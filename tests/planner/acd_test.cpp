@@ -1,11 +1,15 @@
 #include "planner/acd.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "planner/mesh.h"
 #include "planner/mesh_io.h"
+#include "tests/cli_run.h"
 #include "tests/planner/acd_test_shapes.h"
 
 namespace graspcheck {
@@ -133,6 +137,107 @@ TEST(AcdTest, EmptyMeshIsRejected) {
   EXPECT_EQ(d.error().code, ErrorCode::kEmptyMesh);
 }
 
+// A box whose top face (two triangles) is missing: a hole bounded by 4 edges.
+TriangleMesh BoxWithHole() {
+  TriangleMesh m = Box(0.1, 0.1, 0.1);
+  std::vector<Eigen::Vector3i> kept;
+  for (size_t f = 0; f < m.triangles.size(); ++f) {
+    if (TriangleNormal(m, static_cast<int>(f)).z() < 0.5) kept.push_back(m.triangles[f]);
+  }
+  m.triangles = kept;
+  return m;
+}
+
+// A box with a fin: one extra triangle on a box edge, so that edge has three faces.
+TriangleMesh BoxWithFin() {
+  TriangleMesh m = Box(0.1, 0.1, 0.1);
+  const Eigen::Vector3i t = m.triangles[0];
+  m.vertices.emplace_back(-0.05, -0.05, -0.05);
+  m.triangles.emplace_back(t[0], t[1], static_cast<int>(m.vertices.size()) - 1);
+  return m;
+}
+
+TEST(AcdTest, MeshWithAHoleIsRejectedNamingTheDefect) {
+  auto d = DecomposeConvex(BoxWithHole(), AcdParams{});
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().code, ErrorCode::kOpenMesh);
+  EXPECT_NE(d.error().message.find("4 boundary edges"), std::string::npos) << d.error().message;
+}
+
+TEST(AcdTest, EdgeSharedByThreeFacesIsRejectedNamingTheDefect) {
+  auto d = DecomposeConvex(BoxWithFin(), AcdParams{});
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().code, ErrorCode::kNonManifold);
+  EXPECT_NE(d.error().message.find("1 non-manifold edges"), std::string::npos) << d.error().message;
+}
+
+// The command names the defect and exits with the input-error code (3); it never crashes.
+TEST(AcdTest, DecomposeCommandRejectsBadMeshesWithANamedDefect) {
+  char tmpl[] = "/tmp/graspcheck_acd_bad_XXXXXX";
+  const char* dir = mkdtemp(tmpl);
+  ASSERT_NE(dir, nullptr);
+  TriangleMesh open = Box(0.1, 0.1, 0.1);
+  open.triangles.pop_back();
+  const struct { const char* name; TriangleMesh mesh; const char* defect; } cases[] = {
+      {"open.obj", open, "boundary edges"},
+      {"hole.obj", BoxWithHole(), "boundary edges"},
+      {"fin.obj", BoxWithFin(), "non-manifold"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = std::string(dir) + "/" + c.name;
+    ASSERT_TRUE(SaveMeshObj(c.mesh, path).ok());
+    const testing::CliRun r = testing::RunGraspcheck("decompose " + path + " --out " + std::string(dir) + "/out");
+    EXPECT_EQ(r.code, 3) << c.name << ": " << r.out;
+    EXPECT_NE(r.out.find(c.defect), std::string::npos) << c.name << ": " << r.out;
+  }
+}
+
+// A cut whose part would not be closed is skipped, and the skip is recorded with its reason.
+// The analysed U-block is swapped for one with a bottom face missing, so every plane
+// through the notch leaves an open part (its boundary leaves the plane).
+TEST(AcdTest, InvalidCutsAreSkippedAndRecorded) {
+  auto d = BeginDecomposition(UBlock(), AcdParams{});
+  ASSERT_TRUE(d.ok()) << d.error().ToString();
+  TriangleMesh& m = d->nodes[0].mesh_O;
+  m.triangles.erase(m.triangles.begin() + 1);  // a bottom-cap triangle
+  auto r = SplitComponent(&*d, 0);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_TRUE(r->empty());
+  EXPECT_TRUE(d->nodes[0].final);
+  ASSERT_EQ(d->iterations.size(), 1u);
+  const auto& skipped = d->iterations[0].skipped;
+  ASSERT_GE(skipped.size(), 2u);
+  EXPECT_NE(skipped.front().find("notch"), std::string::npos) << skipped.front();
+  EXPECT_NE(skipped.front().find("open input"), std::string::npos) << skipped.front();
+  EXPECT_EQ(skipped.back(), "no valid cut: component kept whole");
+}
+
+// The thin-wall settings (principal-axis planes, lookahead) on the benchmark glass: closed parts,
+// volumes conserved, converged, and the same tree twice.
+TEST(AcdTest, AxisFamilyWithLookaheadDecomposesTheGlassDeterministically) {
+  const std::string path = std::string(GRASPCHECK_SOURCE_DIR) + "/../shared/bench/acd/glass.obj";
+  auto loaded = LoadMesh(path);
+  if (!loaded) GTEST_SKIP() << "benchmark glass absent: " << path;
+  AcdParams params;
+  params.lambda = 0.0046;
+  params.family = CutFamily::kAxes;
+  params.criterion = CutCriterion::kLookahead;
+  params.lookahead_candidates = 16;
+  auto a = DecomposeConvex(loaded->mesh, params);
+  auto b = DecomposeConvex(loaded->mesh, params);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_TRUE(a->converged);
+  ASSERT_EQ(a->leaves, b->leaves);
+  double sum = 0;
+  for (int l : a->leaves) {
+    EXPECT_TRUE(ClosedOriented(a->nodes[l].mesh_O)) << "leaf " << l;
+    EXPECT_LE(a->nodes[l].concavity, params.lambda);
+    EXPECT_EQ(a->nodes[l].mesh_O.vertices, b->nodes[l].mesh_O.vertices);
+    sum += a->nodes[l].volume;
+  }
+  const double v = MeshVolume(loaded->mesh);
+  EXPECT_NEAR(sum, v, kVolumeRelTol * v);
+}
 
 // Every bundled object decomposes into closed, non-overlapping parts whose volumes add up.
 TEST(AcdTest, BundledObjectsDecomposeIntoClosedPartsThatConserveVolume) {
@@ -169,8 +274,12 @@ TEST(AcdTest, BundledObjectsDecomposeIntoClosedPartsThatConserveVolume) {
         }
       }
     }
-    if (name == "box") EXPECT_EQ(d->leaves.size(), 1u);
-    if (name == "mug" || name == "glass") EXPECT_GT(d->leaves.size(), 2u) << name;
+    if (name == "box") {
+      EXPECT_EQ(d->leaves.size(), 1u);
+    }
+    if (name == "mug" || name == "glass") {
+      EXPECT_GT(d->leaves.size(), 2u) << name;
+    }
   }
   if (ran == 0) GTEST_SKIP() << "no bundled objects in assets/objects (made by graspcheck make-assets)";
 }
