@@ -149,7 +149,7 @@ std::vector<std::string> MetricNames(const std::vector<TrialRecord>& trials) {
   return names;
 }
 
-AgreementReport AnalyzeRun(const RunResults& results) {
+AgreementReport AnalyzeRun(const RunResults& results, int threads) {
   std::vector<AgreementSample> samples;
   const std::vector<std::string> names = MetricNames(results.trials);
   for (const auto& t : results.trials) {
@@ -169,6 +169,7 @@ AgreementReport AnalyzeRun(const RunResults& results) {
   params.bootstrap_samples = results.suite.bootstrap_samples;
   params.reliability_bins = results.suite.reliability_bins;
   params.seed = results.suite.seed;
+  params.threads = threads;
   return ComputeAgreement(samples, names, params);
 }
 

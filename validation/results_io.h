@@ -7,6 +7,7 @@
 //   summary.json, trials.csv, junit.xml, report.html   written at the end
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ struct RunResults {
   std::vector<UnitResult> units;     // in unit order
   std::vector<TrialRecord> trials;   // in unit order, then grasp id
   RunTiming timing;
+  // RunSuite's analysis of the trials (what summary.json holds), so that callers need not
+  // bootstrap again; empty for folders read back from disk.
+  std::optional<AgreementReport> agreement;
 };
 
 nlohmann::json ToJson(const UnitResult& u);
@@ -67,8 +71,9 @@ bool TrialMetric(const TrialRecord& t, const std::string& name, double* value);
 // facet_centrality first (those present), then any other numeric metric alphabetically.
 std::vector<std::string> MetricNames(const std::vector<TrialRecord>& trials);
 
-// The agreement analysis of a run's trials (per object = per object name).
-AgreementReport AnalyzeRun(const RunResults& results);
+// The agreement analysis of a run's trials (per object = per object name), bootstrapped on
+// `threads` threads (same result for any count).
+AgreementReport AnalyzeRun(const RunResults& results, int threads = 1);
 
 // Sorts units by index and trials by (unit order, grasp id); drops duplicate trials
 // (same object, gripper, grasp id), keeping the first.

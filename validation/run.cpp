@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -30,11 +31,24 @@ double ThreadCpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+// Linux's per-thread scheduler statistics: seconds on a CPU and waiting for one (runnable
+// but preempted); false where /proc does not tell. Wall time minus both is time blocked
+// (locks, I/O, waiting for work).
+bool ThreadSchedStat(double* on_cpu, double* runnable) {
+  std::ifstream in("/proc/thread-self/schedstat");
+  unsigned long long run_ns = 0, wait_ns = 0;
+  if (!(in >> run_ns >> wait_ns)) return false;
+  *on_cpu = 1e-9 * double(run_ns);
+  *runnable = 1e-9 * double(wait_ns);
+  return true;
+}
+
 // One task of the schedule, for RunOptions::trace_path.
 struct TraceEvent {
   std::string name, category;
   int worker = 0;
   double start = 0, wall = 0, cpu = 0;  // s since the run started; wall and thread-CPU s
+  double runnable = -1;                 // s preempted (worker summaries only)
 };
 
 // Times one task on the calling worker.
@@ -139,7 +153,9 @@ nlohmann::json TraceJson(const std::vector<TraceEvent>& events) {
   for (const auto& e : events)
     list.push_back({{"name", e.name}, {"cat", e.category}, {"ph", "X"}, {"pid", 1}, {"tid", e.worker},
                     {"ts", std::llround(e.start * 1e6)}, {"dur", std::llround(e.wall * 1e6)},
-                    {"args", {{"cpu_ms", e.cpu * 1e3}}}});
+                    {"args", e.runnable >= 0 ? nlohmann::json{{"cpu_ms", e.cpu * 1e3}, {"runnable_ms", e.runnable * 1e3},
+                                                              {"blocked_ms", (e.wall - e.cpu - e.runnable) * 1e3}}
+                                             : nlohmann::json{{"cpu_ms", e.cpu * 1e3}}}});
   return {{"traceEvents", list}, {"displayTimeUnit", "ms"}};
 }
 
@@ -388,6 +404,9 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
 
   const bool tracing = !options.trace_path.empty();
   auto worker = [&](int worker_index) {
+    const auto worker_start = Clock::now();
+    double cpu0 = 0, runnable0 = 0;
+    const bool schedstat = tracing && ThreadSchedStat(&cpu0, &runnable0);
     std::unique_lock<std::mutex> lock(st.mutex);
     for (;;) {
       Task t;
@@ -413,6 +432,14 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
       }
       if (st.busy == 0) {
         st.cv.notify_all();
+        // The worker's whole life: on a CPU, preempted, and blocked (the rest).
+        double cpu1 = 0, runnable1 = 0;
+        if (schedstat && ThreadSchedStat(&cpu1, &runnable1)) {
+          TraceEvent e{"worker " + std::to_string(worker_index), "worker", worker_index,
+                       Seconds(st.start, worker_start), Seconds(worker_start, Clock::now()), cpu1 - cpu0};
+          e.runnable = runnable1 - runnable0;
+          st.trace.push_back(std::move(e));
+        }
         return;
       }
       st.cv.wait(lock);
@@ -450,7 +477,7 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   }
   r.timing.jobs = options.jobs;
   const TaskTimer report_timer;
-  const AgreementReport agreement = AnalyzeRun(r);  // the bootstrap: the report's main cost
+  const AgreementReport agreement = AnalyzeRun(r, options.jobs);  // the bootstrap: the report's main cost
   r.timing.report_seconds = Seconds(report_timer.start, Clock::now());
   r.timing.wall_seconds = Seconds(st.start, Clock::now());
   const nlohmann::json timing = {{"wall_seconds", r.timing.wall_seconds}, {"plan_seconds", r.timing.plan_seconds},
@@ -460,6 +487,7 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   if (tracing) st.trace.push_back(report_timer.Finish(st.start, "statistics", "report", 0));
   const TaskTimer write_timer;
   if (auto s = WriteResultsFolder(r, agreement, out); !s) return s.error();
+  r.agreement = agreement;
   if (tracing) {
     st.trace.push_back(write_timer.Finish(st.start, "summary, csv, junit, report.html", "report", 0));
     if (auto s = WriteFileAtomic(options.trace_path, TraceJson(st.trace).dump() + "\n"); !s) return s.error();

@@ -1,10 +1,12 @@
 #include "validation/statistics.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <random>
+#include <thread>
 
 namespace graspcheck {
 namespace {
@@ -386,14 +388,26 @@ AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,
   std::vector<int> all(samples.size());
   std::iota(all.begin(), all.end(), 0);
   const Columns cols = MakeColumns(samples, metric_names);
-  GroupOutput overall = AnalyzeGroup("", samples, cols, all, metric_names, params);
-  report.overall = overall.group;
-  report.force_closure = MakeTable(0.0, overall.fc_point, overall.fc_reps, params.confidence);
-
   std::map<std::string, std::vector<int>> groups;
   for (size_t i = 0; i < samples.size(); ++i) groups[samples[i].group].push_back(static_cast<int>(i));
-  for (const auto& [name, members] : groups)
-    report.per_object.push_back(AnalyzeGroup(name, samples, cols, members, metric_names, params).group);
+  // Every group has its own generator (seeded by its name), so the work splits freely:
+  // job 0 is the whole sample, job k the k-th object; workers take jobs in turn.
+  std::vector<std::pair<std::string, const std::vector<int>*>> jobs = {{"", &all}};
+  for (const auto& [name, members] : groups) jobs.push_back({name, &members});
+  std::vector<GroupOutput> outputs(jobs.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t j = next++; j < jobs.size(); j = next++)
+      outputs[j] = AnalyzeGroup(jobs[j].first, samples, cols, *jobs[j].second, metric_names, params);
+  };
+  std::vector<std::thread> threads;
+  for (int t = 1; t < std::min<int>(params.threads, static_cast<int>(jobs.size())); ++t) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  GroupOutput& overall = outputs[0];
+  report.overall = overall.group;
+  report.force_closure = MakeTable(0.0, overall.fc_point, overall.fc_reps, params.confidence);
+  for (size_t j = 1; j < outputs.size(); ++j) report.per_object.push_back(std::move(outputs[j].group));
 
   // Winner: highest defined AUC; ties broken by the order of metric_names.
   int best = -1, second = -1;

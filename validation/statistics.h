@@ -53,6 +53,7 @@ struct AgreementParams {
   uint64_t seed = 20240607;      // bootstrap seed; same seed, same intervals
   int reliability_bins = 5;      // equal-count bins of the metric
   double confidence = 0.95;
+  int threads = 1;               // groups (overall, each object) bootstrap in parallel; same results
 };
 
 // One trial as the statistics see it. Only trials whose verdict counts (not unstable,

@@ -142,6 +142,12 @@ TEST(Agreement, SameSeedSameBitsOtherSeedOtherIntervals) {
   const auto a = ToJson(ComputeAgreement(samples, {"good", "noise"}, p)).dump();
   const auto b = ToJson(ComputeAgreement(samples, {"good", "noise"}, p)).dump();
   EXPECT_EQ(a, b);
+  // Any thread count gives the same bits (every group has its own generator).
+  for (int threads : {2, 3, 8}) {
+    p.threads = threads;
+    EXPECT_EQ(ToJson(ComputeAgreement(samples, {"good", "noise"}, p)).dump(), a) << threads << " threads";
+  }
+  p.threads = 1;
   p.seed += 1;
   const auto c = ToJson(ComputeAgreement(samples, {"good", "noise"}, p)).dump();
   EXPECT_NE(a, c);

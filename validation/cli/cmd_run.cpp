@@ -173,7 +173,7 @@ int RunRun(const std::vector<std::string>& argv) {
       ++failed;
       std::fprintf(stderr, "run: %s failed: %s: %s\n", u.key.c_str(), u.error_code.c_str(), u.error.c_str());
     }
-  const AgreementReport a = AnalyzeRun(*r);
+  const AgreementReport a = r->agreement ? *r->agreement : AnalyzeRun(*r, options.jobs);
   std::printf("run: %zu trials in %.1f s (%.2f trials/s, %d job(s)); %zu units, %d failed\n", r->trials.size(),
               r->timing.wall_seconds, r->timing.wall_seconds > 0 ? r->trials.size() / r->timing.wall_seconds : 0.0,
               r->timing.jobs, r->units.size(), failed);
