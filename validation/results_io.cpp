@@ -335,7 +335,11 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
   nlohmann::json inputs = nlohmann::json::object();
   for (const auto& u : r.units) inputs[u.key] = u.plan.value("inputs", nlohmann::json::object());
   j["inputs"] = inputs;
-  j["seeds"] = {{"suite", r.suite.seed}, {"bootstrap", r.suite.seed}};
+  // Each unit's seed (suite seed XOR FNV-1a of its key, validation/suite.h), spelled out.
+  nlohmann::json unit_seeds = nlohmann::json::object();
+  for (const auto& u : r.units) unit_seeds[u.key] = r.suite.seed ^ HashString64(u.key);
+  j["seeds"] = {{"suite", r.suite.seed}, {"bootstrap", r.suite.seed}, {"units", unit_seeds}};
+  j["build"] = {{"graspcheck_version", GRASPCHECK_VERSION}, {"compiler", __VERSION__}, {"cplusplus", __cplusplus}};
   j["units"] = nlohmann::json::array();
   int trials_counted = 0, held = 0, excluded = 0, failed_units = 0;
   for (const auto& t : r.trials) {
