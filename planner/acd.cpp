@@ -1,6 +1,7 @@
 #include "planner/acd.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <queue>
 #include <unordered_map>
 #include <utility>
 
@@ -156,6 +158,42 @@ struct Analysis {
   int bridge_facets = 0;
 };
 
+// Length of the shortest path along mesh edges from each vertex to any of the sources, m;
+// infinity when none is reachable.
+std::vector<double> PathToSources(const TriangleMesh& mesh, const std::vector<int>& sources) {
+  const size_t nv = mesh.vertices.size();
+  std::vector<std::vector<std::pair<int, double>>> adj(nv);
+  for (const auto& t : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a < b) continue;  // each undirected edge once (closed mesh: both directions occur)
+      const double w = (mesh.vertices[a] - mesh.vertices[b]).norm();
+      adj[a].emplace_back(b, w);
+      adj[b].emplace_back(a, w);
+    }
+  }
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int v : sources) {
+    if (dist[v] == 0) continue;
+    dist[v] = 0;
+    queue.emplace(0.0, v);
+  }
+  while (!queue.empty()) {
+    const auto [dv, v] = queue.top();
+    queue.pop();
+    if (dv > dist[v]) continue;
+    for (const auto& [u, w] : adj[v]) {
+      if (dv + w < dist[u]) {
+        dist[u] = dv + w;
+        queue.emplace(dist[u], u);
+      }
+    }
+  }
+  return dist;
+}
+
 Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, double pocket_tol) {
   Analysis an;
   auto hull = acd_internal::QhullHull(mesh.vertices);
@@ -279,12 +317,36 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
     if (arg >= 0) an.p_worst = samples[arg];
   }
 
+  // Shortest-path measure: path length over the surface (along mesh edges) from each vertex to
+  // the nearest vertex of a bridge (the pockets' rims), by a multi-source Dijkstra.
+  std::vector<double> path;
+  if (params.measure == ConcavityMeasure::kShortestPath) {
+    // Hull vertices are exact copies of mesh vertices: match them by coordinates.
+    std::vector<std::pair<std::array<double, 3>, int>> by_position(mesh.vertices.size());
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) {
+      by_position[v] = {{mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()}, static_cast<int>(v)};
+    }
+    std::sort(by_position.begin(), by_position.end());
+    std::vector<int> sources;
+    for (int f : bridges) {
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& p = an.hull.vertices[an.hull.triangles[f][k]];
+        const std::array<double, 3> key = {p.x(), p.y(), p.z()};
+        auto it = std::lower_bound(by_position.begin(), by_position.end(), std::make_pair(key, -1));
+        for (; it != by_position.end() && it->first == key; ++it) sources.push_back(it->second);
+      }
+    }
+    path = PathToSources(mesh, sources);
+  }
   // Concavity of each notch.
   size_t last_bridge = 0;
   for (auto& notch : an.notches) {
     if (!pocket[notch.face0] && !pocket[notch.face1]) { notch.concavity = 0; continue; }
     const Vec3& m = notch.p_OM_O;
-    if (params.measure == ConcavityMeasure::kHullDepth) {
+    if (params.measure == ConcavityMeasure::kShortestPath) {
+      const double c = 0.5 * (path[notch.v0] + path[notch.v1]);  // at the midpoint, interpolated
+      notch.concavity = std::isfinite(c) ? c : 0.0;
+    } else if (params.measure == ConcavityMeasure::kHullDepth) {
       Vec3 dir = normals[notch.face0] + normals[notch.face1];
       if (dir.squaredNorm() < 1e-24) { notch.concavity = 0; continue; }
       dir.normalize();
@@ -509,6 +571,7 @@ const char* ConcavityMeasureName(ConcavityMeasure m) {
   switch (m) {
     case ConcavityMeasure::kBridgeDistance: return "bridge-distance";
     case ConcavityMeasure::kHullDepth: return "hull-depth";
+    case ConcavityMeasure::kShortestPath: return "shortest-path";
   }
   return "unknown";
 }

@@ -18,6 +18,8 @@ namespace graspcheck {
 enum class ConcavityMeasure {
   kBridgeDistance,  // seed: Euclidean distance from the notch midpoint to the nearest bridge facet
   kHullDepth,       // distance from the notch midpoint to the hull along the notch's outward normal
+  kShortestPath,    // Lien & Amato's shortest-path variant, over the surface: length of the shortest
+                    // path along mesh edges from the notch midpoint to the pocket's rim (on the hull)
 };
 const char* ConcavityMeasureName(ConcavityMeasure m);
 

@@ -212,6 +212,21 @@ TEST(AcdTest, InvalidCutsAreSkippedAndRecorded) {
   EXPECT_EQ(skipped.back(), "no valid cut: component kept whole");
 }
 
+// Shortest-path concavity of the U-block's inner corner notches: from the corner along the inner
+// face of an arm to the arm's top, on the hull, 60 mm (also the straight distance to the bridge).
+TEST(AcdTest, ShortestPathConcavityOfTheUBlockNotchIsTheArmLength) {
+  AcdParams params;
+  params.measure = ConcavityMeasure::kShortestPath;
+  auto d = BeginDecomposition(UBlock(), params);
+  ASSERT_TRUE(d.ok()) << d.error().ToString();
+  EXPECT_NEAR(d->nodes[0].worst_notch.concavity, 0.060, 1e-12);
+  // And it decomposes the U-block into its three slabs like the midpoint measure.
+  params.lambda = 0;
+  auto full = DecomposeConvex(UBlock(), params);
+  ASSERT_TRUE(full.ok()) << full.error().ToString();
+  EXPECT_EQ(full->leaves.size(), 3u);
+}
+
 // The thin-wall settings (principal-axis planes, lookahead) on the benchmark glass: closed parts,
 // volumes conserved, converged, and the same tree twice.
 TEST(AcdTest, AxisFamilyWithLookaheadDecomposesTheGlassDeterministically) {

@@ -17,7 +17,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: graspcheck decompose MESH [--lambda L] [--lambda-rel R] [--max-parts K] --out DIR\n"
-    "                            [--measure hull-depth|bridge-distance] [--criterion smallest-cut|balanced|lookahead]\n"
+    "                            [--concavity midpoint|shortest-path] [--measure hull-depth|bridge-distance|shortest-path]\n"
+    "                            [--criterion smallest-cut|balanced|lookahead]\n"
     "                            [--family notch|axes] [--lookahead N]\n"
     "                            [--planes N] [--min-part-share F] [--units mm|cm|m | --scale S] [--score]\n"
     "       graspcheck decompose --evaluate MESH PARTS.obj... [--units ...] [--samples N] [--grid N] [--json]\n"
@@ -90,7 +91,7 @@ int RunDecompose(const std::vector<std::string>& argv) {
   if (args.Has("help")) { std::printf("%s", kUsage); return kExitOk; }
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (auto u = args.Unknown({"help", "evaluate", "json", "score", "lambda", "lambda-rel", "max-parts", "out", "measure",
-                             "criterion", "family", "lookahead", "planes", "min-part-share", "units", "scale", "samples", "grid"});
+                             "criterion", "concavity", "family", "lookahead", "planes", "min-part-share", "units", "scale", "samples", "grid"});
       !u.empty()) {
     return Fail(kExitUsage, u);
   }
@@ -104,10 +105,18 @@ int RunDecompose(const std::vector<std::string>& argv) {
   params.planes_per_notch = static_cast<int>(args.GetInt("planes", params.planes_per_notch));
   params.min_part_share = args.GetDouble("min-part-share", params.min_part_share);
   if (!args.ok()) return Fail(kExitUsage, args.error());
-  const std::string measure = args.Get("measure", ConcavityMeasureName(params.measure));
+  // --concavity midpoint|shortest-path (the names) or --measure (all of them).
+  std::string measure = args.Get("measure", ConcavityMeasureName(params.measure));
+  if (args.Has("concavity")) {
+    const std::string c = args.Get("concavity");
+    if (c == "midpoint") measure = "bridge-distance";
+    else if (c == "shortest-path") measure = "shortest-path";
+    else return Fail(kExitUsage, "--concavity must be midpoint or shortest-path");
+  }
   if (measure == "hull-depth") params.measure = ConcavityMeasure::kHullDepth;
   else if (measure == "bridge-distance") params.measure = ConcavityMeasure::kBridgeDistance;
-  else return Fail(kExitUsage, "--measure must be hull-depth or bridge-distance");
+  else if (measure == "shortest-path") params.measure = ConcavityMeasure::kShortestPath;
+  else return Fail(kExitUsage, "--measure must be hull-depth, bridge-distance or shortest-path");
   const std::string criterion = args.Get("criterion", CutCriterionName(params.criterion));
   if (criterion == "smallest-cut") params.criterion = CutCriterion::kSmallestCut;
   else if (criterion == "balanced") params.criterion = CutCriterion::kBalanced;
