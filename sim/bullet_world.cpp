@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <time.h>
 
 namespace graspcheck {
 namespace {
@@ -68,6 +69,7 @@ BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   si.m_leastSquaresResidualThreshold = wp.residual_threshold;
   si.m_restitutionVelocityThreshold = 0;
   si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_SIMD |
+                    (wp.articulated_warmstarting ? SOLVER_USE_ARTICULATED_WARMSTARTING : 0) |
                     (wp.cone_friction ? 0 : SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
   si.m_timeStep = wp.time_step;
   btDispatcherInfo& di = world_->getDispatchInfo();
@@ -268,6 +270,30 @@ WorldState BulletWorld::Save() const {
   }
   s.squeeze = squeeze_;
   s.time = time_;
+  const int manifolds = dispatcher_->getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* pm = dispatcher_->getManifoldByIndexInternal(m);
+    const bool object_first = pm->getBody0() == object_.get();
+    const btCollisionObject* other = object_first ? pm->getBody1() : pm->getBody0();
+    if (!object_first && pm->getBody1() != object_.get()) continue;
+    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(other);
+    if (!col) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      const btManifoldPoint& cp = pm->getContactPoint(k);
+      SavedContact c;
+      c.link = col->m_link;
+      c.p_on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
+      c.p_on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
+      c.impulse = cp.m_appliedImpulse;
+      c.lateral1 = cp.m_appliedImpulseLateral1;
+      c.lateral2 = cp.m_appliedImpulseLateral2;
+      c.dir1 = cp.m_lateralFrictionDir1;
+      c.dir2 = cp.m_lateralFrictionDir2;
+      c.flags = cp.m_contactPointFlags;
+      c.prev_rhs = cp.m_prevRHS;
+      s.contacts.push_back(c);
+    }
+  }
   return s;
 }
 
@@ -292,6 +318,47 @@ void BulletWorld::Restore(const WorldState& s) {
   // Bodies jumped: let the broadphase find their pairs and build manifolds before the first
   // step (one pass may miss pairs of proxies that moved since insertion).
   for (int pass = 0; pass < 2; ++pass) DetectCollisions();
+  // The saved points were found at the start of the last step, before it moved the bodies by
+  // v dt: each new point takes the impulses of the nearest saved point of the same link (as
+  // Bullet's own manifold refresh matches points within its breaking threshold).
+  constexpr double kMatchDistance = 1e-3;  // m, on the object and on the link
+  std::vector<char> used(s.contacts.size(), 0);
+  const int manifolds = dispatcher_->getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    btPersistentManifold* pm = dispatcher_->getManifoldByIndexInternal(m);
+    const bool object_first = pm->getBody0() == object_.get();
+    const btCollisionObject* other = object_first ? pm->getBody1() : pm->getBody0();
+    if (!object_first && pm->getBody1() != object_.get()) continue;
+    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(other);
+    if (!col) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k) {
+      btManifoldPoint& cp = pm->getContactPoint(k);
+      const btVector3& on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
+      const btVector3& on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
+      int best = -1;
+      double best_d = kMatchDistance;
+      for (size_t i = 0; i < s.contacts.size(); ++i) {
+        const SavedContact& c = s.contacts[i];
+        if (used[i] || c.link != col->m_link) continue;
+        const double d = std::max((c.p_on_object - on_object).length(), (c.p_on_link - on_link).length());
+        if (d < best_d) {
+          best_d = d;
+          best = static_cast<int>(i);
+        }
+      }
+      if (best >= 0) {
+        used[best] = 1;
+        const SavedContact& c = s.contacts[best];
+        cp.m_appliedImpulse = c.impulse;
+        cp.m_appliedImpulseLateral1 = c.lateral1;
+        cp.m_appliedImpulseLateral2 = c.lateral2;
+        cp.m_lateralFrictionDir1 = c.dir1;
+        cp.m_lateralFrictionDir2 = c.dir2;
+        cp.m_contactPointFlags = c.flags;
+        cp.m_prevRHS = c.prev_rhs;
+      }
+    }
+  }
 }
 
 void BulletWorld::CommandPalm(const Eigen::Isometry3d& X_WG_target) {
@@ -335,7 +402,14 @@ Status BulletWorld::Step() {
     const double sign = ctx_.gripper->profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
     hand_->addJointTorque(finger_mb_[f], sign * squeeze_[f] * ctx_.grip_force);
   }
+  timespec t0, t1;
+  if (ctx_.time_stepping) clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
   const int steps = world_->stepSimulation(dt, 1, dt);
+  if (ctx_.time_stepping) {
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+    ctx_.stepping_cpu_seconds += (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
+    ++ctx_.stepping_steps;
+  }
   if (steps != 1)
     return MakeError(ErrorCode::kSimulationFailed,
                      "Bullet advanced " + std::to_string(steps) + " steps instead of exactly one");

@@ -56,6 +56,22 @@ class SimContext {
   std::vector<int> finger_of_model_link;        // [model links] finger moving it, -1 = palm
   Eigen::Isometry3d X_GRoot = Eigen::Isometry3d::Identity();  // root link in the palm frame
   int hull_vertices = 0;
+  // Benchmark floor: thread CPU time inside stepSimulation (only while time_stepping is set).
+  bool time_stepping = false;
+  mutable double stepping_cpu_seconds = 0;
+  mutable long stepping_steps = 0;
+};
+
+// A contact point's solver impulses, carried over to a world rebuilt from a saved state so that
+// its first steps warm-start like the world that was saved (a cold start would need many more
+// solver iterations to reach the same contact forces).
+struct SavedContact {
+  int link = 0;                        // Bullet link of the hand (-1 base)
+  btVector3 p_on_object, p_on_link;    // local points (object body frame, link collider frame)
+  double impulse = 0, lateral1 = 0, lateral2 = 0;  // N s
+  double prev_rhs = 0;                 // the solver's last right-hand side (scales the warm start)
+  btVector3 dir1, dir2;                // lateral friction directions (world)
+  int flags = 0;                       // Bullet contact point flags
 };
 
 struct WorldState {
@@ -65,6 +81,7 @@ struct WorldState {
   btVector3 base_v, base_w;
   std::vector<double> q, qd;           // [mb links]
   std::vector<double> squeeze;         // [fingers] force mode level in [0, 1] (0 = velocity mode)
+  std::vector<SavedContact> contacts;  // object-hand manifold points with their impulses
   double time = 0;
 };
 

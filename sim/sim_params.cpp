@@ -17,7 +17,7 @@ nlohmann::json WorldParams::ToJson() const {
           {"split_impulse_penetration_threshold", split_impulse_penetration_threshold},
           {"linear_slop", linear_slop},
           {"warmstarting_factor", warmstarting_factor},
-          
+          {"articulated_warmstarting", articulated_warmstarting},
           {"contact_generation", "polyhedral SAT (initializePolyhedralFeatures, m_enableSatConvex)"},
           {"collision_margin", collision_margin},
           {"restitution", restitution},
@@ -58,7 +58,7 @@ nlohmann::json CloseParams::ToJson() const {
   return {{"approach_speed", approach_speed}, {"fast_close_speed", fast_close_speed},
           {"slow_close_speed", slow_close_speed}, {"slow_zone", slow_zone},
           {"max_close_time", max_close_time}, {"force_ramp_time", force_ramp_time}, {"stall_speed", stall_speed},
-          {"stall_time", stall_time}, {"settle_time", settle_time},
+          {"stall_time", stall_time}, {"settle_time", settle_time}, {"max_settle_time", max_settle_time},
           {"start_penetration_tolerance", start_penetration_tolerance}, {"gravity", 0.0}};
 }
 

@@ -24,6 +24,10 @@ struct WorldParams {
   // points for exactly touching hulls, so a world rebuilt from a saved state would lose them.
   double linear_slop = 1e-4;
   double warmstarting_factor = 0.85;
+  // Warm-start the hand's (multibody) contacts too: without it Bullet starts every step of the
+  // finger-object contacts from zero impulse, 100 iterations do not converge, and held grasps
+  // creep (measured on the mug: creep that never met the early-stop speed in 4 of 6 held grasps).
+  bool articulated_warmstarting = true;
   double collision_margin = 0.0005;  // m, convex hull margin of every shape (Bullet's own is 0.04)
   double restitution = 0.0;          // every body
   double contact_stiffness = 0.0;    // N/m per contact point; 0 = rigid contacts
@@ -75,7 +79,11 @@ struct CloseParams {
   double force_ramp_time = 0.05;      // s, grip force ramp once every finger touches
   double stall_speed = 2e-3;          // m/s (rad/s), fingers slower than this are stalled
   double stall_time = 0.03;           // s, stalled this long (with contact) ends closing
-  double settle_time = 0.1;           // s, held after stall, then the state is saved
+  double settle_time = 0.1;           // s, held after stall at least this long
+  // s: the settle goes on until the object rests relative to the palm (the early-stop speeds),
+  // at most this long; a grasp still moving is not saved as settled before then (a grasp being
+  // squeezed out moved a few cm/s after 0.1 s and dropped in every branch).
+  double max_settle_time = 0.5;
   double start_penetration_tolerance = 0.002;  // m, deeper initial contact = invalid-start
   nlohmann::json ToJson() const;
 };

@@ -328,7 +328,9 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
   // Settle: hold, measure motion relative to the palm from the stalled grasp.
   const RelativePose grasp_ref = Relative(w, ctx);
   PhaseOptions settle;
-  settle.duration = cp.settle_time;
+  settle.duration = std::max(cp.settle_time, cp.max_settle_time);
+  settle.allow_early_held = true;
+  settle.min_time = cp.settle_time;
   settle.slip_translation = op.slip_translation;
   settle.slip_rotation = op.slip_rotation;
   PhaseResult ps = RunPhase(w, ctx, grasp_ref, settle, [&](double) { w.CommandPalm(X_WG_grasp); });

@@ -69,6 +69,16 @@ std::vector<Eigen::Matrix<double, 6, 1>> WrenchDirections(int k, uint64_t seed);
 // queries, no branch rebuilds). Errors: kSimulationFailed when the grasp does not close.
 Expected<double> TimeBareStepping(const SimContext& context, const GraspCandidate& grasp, int steps);
 
+// The in-situ floor: while on, the context sums the thread CPU time spent inside Bullet's
+// stepSimulation by every trial run with it (the same steps the trial takes, nothing else).
+// Turning it on resets the sums.
+void SetSteppingTimer(SimContext& context, bool on);
+struct SteppingTime {
+  double cpu_seconds = 0;   // thread CPU s inside stepSimulation
+  long steps = 0;
+};
+SteppingTime GetSteppingTime(const SimContext& context);
+
 // Checks a protocol list: every name known. Errors: kInvalidArgument.
 Status CheckProtocols(const std::vector<std::string>& protocols);
 

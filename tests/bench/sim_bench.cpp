@@ -1,15 +1,20 @@
 // Simulation benchmark (issue 4): full trials (close + gravity6 + shake) on the bundled mug with
 // its decomposition-based collision shape and the parallel jaw, next to the bare-Bullet floor
 // (the same number of steps of the same world, nothing else) and the harness overhead above it.
-// Also per-step cost by number of hulls, and two-thread scaling through the validate runner.
+// Also per-step cost by number of hulls, two-thread scaling of the same trials (one world per
+// thread), and the validate runner with 1 and 2 jobs.
 // Times are thread CPU seconds, so other jobs on the machine do not inflate them.
 //
-// Run (one core):  taskset -c 0 build/bench/sim_bench
+// Run (one core):  taskset -c 0 build/bench/sim_bench --benchmark_filter=-TwoThreads
+// Two threads:     build/bench/sim_bench --benchmark_filter=TwoThreads   (on a quiet machine)
 #include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
+#include <thread>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -86,7 +91,10 @@ const MugSetup& Mug() {
   return m;
 }
 
-// Trials/s for close + gravity6 + shake, with the floor and overhead as counters.
+// Trials/s for close + gravity6 + shake, with the floor and overhead as counters. The floor is
+// measured in situ: the CPU time inside Bullet's stepSimulation during these very trials (the
+// same worlds and steps); the overhead is everything else (world builds, restores, contact
+// queries, verdicts, records).
 void BM_MugStandardTrial(benchmark::State& state) {
   const MugSetup& m = Mug();
   if (!m.error.empty() || m.grasps.empty()) {
@@ -98,8 +106,10 @@ void BM_MugStandardTrial(benchmark::State& state) {
     state.SkipWithError(ctx.error().ToString().c_str());
     return;
   }
-  double harness = 0, floor = 0;
-  long trials = 0, steps = 0, floor_trials = 0;
+  SetSteppingTimer(**ctx, true);
+  double harness = 0;
+  long trials = 0, steps = 0;
+  std::map<std::string, long> protocol_steps;
   size_t i = 0;
   for (auto _ : state) {
     const GraspCandidate& g = m.grasps[i++ % m.grasps.size()];
@@ -107,32 +117,79 @@ void BM_MugStandardTrial(benchmark::State& state) {
     TrialRecord rec = RunTrial(**ctx, g, StandardProtocols());
     harness += ThreadCpu() - t0;
     ++trials;
-    int trial_steps = 0;
-    for (const auto& p : rec.protocols) trial_steps += p.steps;
-    steps += trial_steps;
-    state.PauseTiming();
-    // The floor for this trial: as many bare steps of the same (closed) world.
-    auto bare = TimeBareStepping(**ctx, g, trial_steps);
-    if (bare) {
-      floor += *bare;
-      ++floor_trials;
-    } else {
-      floor += 0;  // a grasp that does not close has no floor; counted at zero
+    for (const auto& p : rec.protocols) {
+      steps += p.steps;
+      protocol_steps[p.protocol] += p.steps;
     }
-    state.ResumeTiming();
   }
+  const SteppingTime floor = GetSteppingTime(**ctx);
+  SetSteppingTimer(**ctx, false);
   state.counters["trials_per_s"] = trials / harness;
   state.counters["steps_per_trial"] = double(steps) / trials;
   state.counters["us_per_step"] = 1e6 * harness / steps;
-  state.counters["floor_trials_per_s"] = trials / floor;
-  state.counters["overhead_pct"] = 100.0 * (harness / floor - 1.0);
+  state.counters["floor_trials_per_s"] = trials / floor.cpu_seconds;
+  state.counters["overhead_pct"] = 100.0 * (harness / floor.cpu_seconds - 1.0);
   state.counters["pieces"] = m.object.shape.pieces.size();
   std::printf("mug close+gravity6+shake: %.1f trials/s (%.0f steps/trial, %.0f us/step); bare Bullet floor "
-              "%.1f trials/s; harness overhead %+.1f %% (%ld of %ld trials closed)\n",
-              trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor,
-              100.0 * (harness / floor - 1.0), floor_trials, trials);
+              "%.1f trials/s (%.0f us/step inside stepSimulation); harness overhead %+.1f %% (%ld trials, %zu grasps)\n",
+              trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor.cpu_seconds,
+              1e6 * floor.cpu_seconds / std::max(1L, floor.steps), 100.0 * (harness / floor.cpu_seconds - 1.0), trials,
+              m.grasps.size());
+  std::printf("  steps per trial by protocol:");
+  for (const auto& [name, n] : protocol_steps) std::printf(" %s %.0f", name.c_str(), double(n) / trials);
+  std::printf(" (%zu pieces, %d hull vertices)\n", m.object.shape.pieces.size(),
+              GetSimContextInfo(**ctx).object_hull_vertices);
 }
 BENCHMARK(BM_MugStandardTrial)->Unit(benchmark::kMillisecond)->Iterations(48);
+
+// Records without their timing field, for the determinism check across threads.
+std::string Canonical(TrialRecord r) {
+  r.wall_time = 0;
+  return ToJson(r).dump();
+}
+
+// The same mug trials on 1 and then 2 threads (one SimContext, so one world at a time, per
+// thread): wall-clock trials/s and the speed-up (needs 2 free cores), and a determinism check
+// (every thread's records bit-identical to the single-thread ones).
+void BM_MugTwoThreads(benchmark::State& state) {
+  const MugSetup& m = Mug();
+  if (!m.error.empty() || m.grasps.empty()) {
+    state.SkipWithError("mug setup failed");
+    return;
+  }
+  const int per_thread = 2 * static_cast<int>(m.grasps.size());
+  auto run = [&](std::vector<std::string>* out) {
+    auto ctx = MakeSimContext(m.gripper, m.object, SimParams{});
+    if (!ctx) return;
+    for (int k = 0; k < per_thread; ++k)
+      out->push_back(Canonical(RunTrial(**ctx, m.grasps[k % m.grasps.size()], StandardProtocols())));
+  };
+  double wall[2] = {0, 0};
+  bool identical = true;
+  for (auto _ : state) {
+    std::vector<std::string> single;
+    auto t0 = std::chrono::steady_clock::now();
+    run(&single);
+    wall[0] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::string> a, b;
+    t0 = std::chrono::steady_clock::now();
+    std::thread ta(run, &a), tb(run, &b);
+    ta.join();
+    tb.join();
+    wall[1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    identical = identical && a == single && b == single && single.size() == static_cast<size_t>(per_thread);
+  }
+  const double n = static_cast<double>(per_thread) * state.iterations();
+  state.counters["trials_per_s_1_thread"] = n / wall[0];
+  state.counters["trials_per_s_2_threads"] = 2 * n / wall[1];
+  state.counters["speedup"] = (2 * n / wall[1]) / (n / wall[0]);
+  state.counters["identical"] = identical ? 1 : 0;
+  std::printf("mug trials, wall clock: %.1f trials/s on 1 thread, %.1f on 2 threads: speed-up %.2f; records %s\n",
+              n / wall[0], 2 * n / wall[1], (2 * n / wall[1]) / (n / wall[0]),
+              identical ? "bit-identical across threads" : "DIFFER across threads");
+  if (!identical) state.SkipWithError("trial records differ between 1 and 2 threads");
+}
+BENCHMARK(BM_MugTwoThreads)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 // Per-step cost of a pinched box with the object split into N hull pieces (slabs).
 void BM_StepByHulls(benchmark::State& state) {
