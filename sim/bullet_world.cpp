@@ -32,6 +32,10 @@ Eigen::Isometry3d FromBt(const btTransform& T) {
 constexpr int kObjectGroup = 1;
 constexpr int kHandGroup = 2;
 
+// Pool sizes of one world: a few dozen hull pairs between the object and the hand's links.
+constexpr int kManifoldPool = 256;
+constexpr int kAlgorithmPool = 256;
+
 // Rotation vector of R (axis * angle), robust near 0 and pi via Eigen's AngleAxis.
 Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
   Eigen::AngleAxisd aa(R);
@@ -42,7 +46,12 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
 
 BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   const WorldParams& wp = ctx.params.world;
-  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  // Small pools: Bullet's default (4096 manifolds and algorithms, ~5 MB zeroed per world) cost
+  // more than the steps of a short branch; a pool that runs out falls back to the heap.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kManifoldPool;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kAlgorithmPool;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();

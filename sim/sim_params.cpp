@@ -51,6 +51,7 @@ nlohmann::json OutcomeParams::ToJson() const {
           {"stationary_speed", stationary_speed},
           {"stationary_angular_speed", stationary_angular_speed},
           {"stationary_time", stationary_time},
+          {"creep_margin", creep_margin},
           {"early_stop", early_stop}};
 }
 

@@ -30,8 +30,13 @@ struct WorldParams {
   bool articulated_warmstarting = true;
   double collision_margin = 0.0005;  // m, convex hull margin of every shape (Bullet's own is 0.04)
   double restitution = 0.0;          // every body
-  double contact_stiffness = 0.0;    // N/m per contact point; 0 = rigid contacts
-  double contact_damping = 0.0;      // N s/m per contact point (with stiffness)
+  // Compliant contacts in physical units (Bullet turns k and c into per-step ERP/CFM): rigid
+  // contacts corrected by ERP act as a spring of stiffness ~ ERP m / dt^2, so the grasp's
+  // compliance changed with the time step and only 88.5 % of verdicts survived halving it
+  // (96.0 % with these). 3e4 N/m: ~0.6 mm at 70 N over 4 points (a rubber pad); 100 N s/m:
+  // about critical damping of a 0.3 kg object on 4 points.
+  double contact_stiffness = 3e4;    // N/m per contact point; 0 = rigid (ERP-corrected) contacts
+  double contact_damping = 100.0;    // N s/m per contact point (with stiffness)
   bool cone_friction = false;        // true: friction cone per point, false: 2-direction pyramid
   double palm_mass = 1000.0;         // kg, the floating hand's base: an arm-held, stiff hand
   double min_link_mass = 0.05;       // kg, finger links lighter than this are raised to it
@@ -66,6 +71,11 @@ struct OutcomeParams {
   double stationary_speed = 1e-3;    // m/s
   double stationary_angular_speed = 0.02;  // rad/s (likewise <= 0.6 deg of the 10 deg threshold)
   double stationary_time = 0.05;     // s
+  // Early "held" stop for a creeping object: over two consecutive stationary_time windows the
+  // relative speeds did not rise, and the current motion plus the last window's speed times the
+  // remaining time stays below creep_margin x the slip thresholds (a creep that does not
+  // accelerate cannot reach them; one that accelerates fails the first condition).
+  double creep_margin = 0.5;
   bool early_stop = true;
   nlohmann::json ToJson() const;
 };

@@ -79,6 +79,10 @@ PhaseResult RunPhase(BulletWorld& w, const SimContext& ctx, const RelativePose& 
   const int after_slip_steps = std::max(drop_steps + 2, static_cast<int>(std::ceil(op.after_slip_time / dt)));
   int no_contact = 0, stationary = 0, since_slip = -1;
   RelativePose prev = Relative(w, ctx);
+  // Creep windows (stationary_steps long): motion over the last two windows, for the
+  // extrapolated early stop below.
+  RelativePose window_start = prev;
+  double last_window_speed = -1, last_window_spin = -1;
   for (int k = 1; k <= total; ++k) {
     const double t = k * dt;
     command(t);
@@ -135,6 +139,22 @@ PhaseResult RunPhase(BulletWorld& w, const SimContext& ctx, const RelativePose& 
     prev = now;
     stationary = (rel_speed < op.stationary_speed && rel_spin < op.stationary_angular_speed) ? stationary + 1 : 0;
     if (op.early_stop && opt.allow_early_held && t >= opt.min_time && stationary >= stationary_steps) break;
+    if (k % stationary_steps == 0) {
+      const double window = stationary_steps * dt;
+      const double v = (now.p_GScm_G - window_start.p_GScm_G).norm() / window;
+      const double spin = RotationAngle(window_start.R_GO.transpose() * now.R_GO) / window;
+      window_start = now;
+      // Creep that is not speeding up (this window no faster than the last), extrapolated over
+      // the rest of the phase, ends within creep_margin of the thresholds: held is certain.
+      const double remaining = opt.duration - t;
+      if (op.early_stop && opt.allow_early_held && t >= opt.min_time && last_window_speed >= 0 &&
+          v <= last_window_speed && spin <= last_window_spin &&
+          trans + v * remaining < op.creep_margin * opt.slip_translation &&
+          rot + spin * remaining < op.creep_margin * opt.slip_rotation)
+        break;
+      last_window_speed = v;
+      last_window_spin = spin;
+    }
   }
   return r;
 }

@@ -41,6 +41,7 @@ double ThreadCpu() {
 struct MugSetup {
   std::shared_ptr<const GripperModel> gripper;
   SimObject object;
+  Decomposition decomposition;  // for shapes with other piece caps
   std::vector<GraspCandidate> grasps;  // geometric_ok candidates that close and hold
   std::string error;
 };
@@ -69,6 +70,7 @@ const MugSetup& Mug() {
       s.error = shape.error().ToString();
       return s;
     }
+    if (d) s.decomposition = *d;
     s.gripper = problem->gripper;
     s.object.name = "mug";
     s.object.shape = *shape;
@@ -95,20 +97,32 @@ const MugSetup& Mug() {
 // measured in situ: the CPU time inside Bullet's stepSimulation during these very trials (the
 // same worlds and steps); the overhead is everything else (world builds, restores, contact
 // queries, verdicts, records).
+// Argument: the piece cap (0 = the default CollisionShapeParams); the grasps are the same.
 void BM_MugStandardTrial(benchmark::State& state) {
   const MugSetup& m = Mug();
   if (!m.error.empty() || m.grasps.empty()) {
     state.SkipWithError(("mug setup: " + m.error).c_str());
     return;
   }
-  auto ctx = MakeSimContext(m.gripper, m.object, SimParams{});
+  SimObject object = m.object;
+  if (state.range(0) > 0 && !m.decomposition.leaves.empty()) {
+    CollisionShapeParams cp;
+    cp.max_pieces = static_cast<int>(state.range(0));
+    auto shape = MakeCollisionShape(m.decomposition, cp);
+    if (!shape) {
+      state.SkipWithError(shape.error().ToString().c_str());
+      return;
+    }
+    object.shape = *shape;
+  }
+  auto ctx = MakeSimContext(m.gripper, object, SimParams{});
   if (!ctx) {
     state.SkipWithError(ctx.error().ToString().c_str());
     return;
   }
   SetSteppingTimer(**ctx, true);
   double harness = 0;
-  long trials = 0, steps = 0;
+  long trials = 0, steps = 0, held_all = 0;
   std::map<std::string, long> protocol_steps;
   size_t i = 0;
   for (auto _ : state) {
@@ -117,6 +131,7 @@ void BM_MugStandardTrial(benchmark::State& state) {
     TrialRecord rec = RunTrial(**ctx, g, StandardProtocols());
     harness += ThreadCpu() - t0;
     ++trials;
+    held_all += rec.held_all;
     for (const auto& p : rec.protocols) {
       steps += p.steps;
       protocol_steps[p.protocol] += p.steps;
@@ -129,7 +144,8 @@ void BM_MugStandardTrial(benchmark::State& state) {
   state.counters["us_per_step"] = 1e6 * harness / steps;
   state.counters["floor_trials_per_s"] = trials / floor.cpu_seconds;
   state.counters["overhead_pct"] = 100.0 * (harness / floor.cpu_seconds - 1.0);
-  state.counters["pieces"] = m.object.shape.pieces.size();
+  state.counters["pieces"] = object.shape.pieces.size();
+  state.counters["held_all"] = double(held_all) / trials;
   std::printf("mug close+gravity6+shake: %.1f trials/s (%.0f steps/trial, %.0f us/step); bare Bullet floor "
               "%.1f trials/s (%.0f us/step inside stepSimulation); harness overhead %+.1f %% (%ld trials, %zu grasps)\n",
               trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor.cpu_seconds,
@@ -137,10 +153,11 @@ void BM_MugStandardTrial(benchmark::State& state) {
               m.grasps.size());
   std::printf("  steps per trial by protocol:");
   for (const auto& [name, n] : protocol_steps) std::printf(" %s %.0f", name.c_str(), double(n) / trials);
-  std::printf(" (%zu pieces, %d hull vertices)\n", m.object.shape.pieces.size(),
-              GetSimContextInfo(**ctx).object_hull_vertices);
+  std::printf(" (%zu pieces, %d hull vertices, added volume %.1f %%; held in all %ld of %ld)\n",
+              object.shape.pieces.size(), GetSimContextInfo(**ctx).object_hull_vertices,
+              100 * object.shape.added_volume_fraction, held_all, trials);
 }
-BENCHMARK(BM_MugStandardTrial)->Unit(benchmark::kMillisecond)->Iterations(48);
+BENCHMARK(BM_MugStandardTrial)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(48);
 
 // Records without their timing field, for the determinism check across threads.
 std::string Canonical(TrialRecord r) {

@@ -59,68 +59,78 @@ TEST(Calibration, FreeFall) {
 }
 
 // Issue 4: halving the time step leaves >= 95 % of verdicts unchanged on the bundled objects.
-// KNOWN FAILING, so disabled (run with --gtest_also_run_disabled_tests): measured 80 of 85
-// comparable verdicts (94.1 %) at 1/240 vs 1/480 s, and 93.2 % at 1/480 vs 1/960 s; the flips
-// are borderline grasps (slips of 2-5 mm growing past the thresholds, a close that settles
-// either way). Left visible rather than weakened.
+// The set (docs/protocols.md): every bundled object (assets/objects) x the bundled parallel jaw
+// and three-finger grippers, the first kGraspsPerPair candidates in the planner's ranked order
+// that pass the geometric filters (what `validate` runs; not chosen by outcome), standard
+// protocols (close, gravity6, shake), 1/240 s against 1/480 s.
 constexpr double kMinVerdictAgreement = 0.95;
+constexpr int kGraspsPerPair = 6;
 
-TEST(Calibration, DISABLED_HalvingTheTimeStepKeepsVerdicts) {
-  int same = 0, total = 0, raw_same = 0, raw_total = 0;
-  for (const char* name : {"box", "bottle", "cylinder", "mug", "l_bracket"}) {
-    Scene scene = SceneFromMesh(std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/" + name + ".obj");
-    scene.gripper = "parallel_jaw";
-    auto problem = MakePlanningProblem(scene, LoadOptions{});
-    ASSERT_TRUE(problem.ok()) << name << ": " << problem.error().ToString();
-    PlanParams pp;
-    pp.candidates = 80;
-    PlanResult plan = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, pp);
-    ValidationJob job;
-    job.gripper = problem->gripper;
-    job.object.name = name;
-    job.object.mass = problem->object_mass;
-    job.object.rho = problem->rho;
-    auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-    auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
-    ASSERT_TRUE(shape.ok()) << name;
-    job.object.shape = *shape;
-    for (const auto& c : plan.candidates)
-      if (c.filters.geometric_ok() && job.grasps.size() < 8) job.grasps.push_back(c);
-    std::vector<std::vector<TrialRecord>> runs;
-    const double base_dt = SimParams{}.world.time_step;
-    for (double dt : {base_dt, 0.5 * base_dt}) {
-      job.params = SimParams{};
-      job.params.world.time_step = dt;
-      ValidateOptions opt;
-      opt.jobs = 2;
-      auto sum = RunValidation(job, opt);
-      ASSERT_TRUE(sum.ok()) << sum.error().ToString();
-      runs.push_back(sum->records);
-    }
-    // A verdict is compared where both runs produced one: a protocol not run (close failed)
-    // is the close verdict's consequence, not another verdict; unstable is no verdict at all
-    // (issue 4: never success or failure). Raw counts are printed too.
-    int obj_same = 0, obj_total = 0;
-    for (size_t i = 0; i < runs[0].size(); ++i)
-      for (size_t p = 0; p < runs[0][i].protocols.size(); ++p) {
-        const Outcome a = runs[0][i].protocols[p].outcome, b = runs[1][i].protocols[p].outcome;
-        ++raw_total;
-        raw_same += a == b;
-        if (a == Outcome::kNotRun || b == Outcome::kNotRun || a == Outcome::kUnstable || b == Outcome::kUnstable) continue;
-        ++obj_total;
-        obj_same += a == b;
-        if (a != b)
-          std::printf("  grasp %d %s: %s -> %s (%.4f m / %.4f m)\n", runs[0][i].grasp_id,
-                      runs[0][i].protocols[p].protocol.c_str(), OutcomeName(a), OutcomeName(b),
-                      runs[0][i].protocols[p].max_translation, runs[1][i].protocols[p].max_translation);
+TEST(Calibration, HalvingTheTimeStepKeepsVerdicts) {
+  int same = 0, total = 0, raw_same = 0, raw_total = 0, unstable = 0;
+  const char* objects[] = {"box",   "bottle", "cylinder", "glass",   "l_bracket",
+                           "mug",   "sphere", "t_handle", "torus",   "u_bracket"};
+  for (const char* gripper : {"parallel_jaw", "three_contact"})
+    for (const char* name : objects) {
+      Scene scene = SceneFromMesh(std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/" + name + ".obj");
+      scene.gripper = gripper;
+      auto problem = MakePlanningProblem(scene, LoadOptions{});
+      ASSERT_TRUE(problem.ok()) << name << ": " << problem.error().ToString();
+      PlanParams pp;
+      pp.candidates = 80;
+      PlanResult plan = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, pp);
+      ValidationJob job;
+      job.gripper = problem->gripper;
+      job.object.name = name;
+      job.object.mass = problem->object_mass;
+      job.object.rho = problem->rho;
+      auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
+      auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
+      ASSERT_TRUE(shape.ok()) << name;
+      job.object.shape = *shape;
+      for (const auto& c : plan.candidates)
+        if (c.filters.geometric_ok() && static_cast<int>(job.grasps.size()) < kGraspsPerPair) job.grasps.push_back(c);
+      std::vector<std::vector<TrialRecord>> runs;
+      const double base_dt = SimParams{}.world.time_step;
+      for (double dt : {base_dt, 0.5 * base_dt}) {
+        job.params = SimParams{};
+        job.params.world.time_step = dt;
+        ValidateOptions opt;
+        opt.jobs = 2;
+        opt.keep_states = false;
+        auto sum = RunValidation(job, opt);
+        ASSERT_TRUE(sum.ok()) << sum.error().ToString();
+        runs.push_back(sum->records);
       }
-    std::printf("%-10s %d of %d verdicts unchanged at dt/2\n", name, obj_same, obj_total);
-    same += obj_same;
-    total += obj_total;
-  }
+      // A verdict is compared where both runs produced one: a protocol not run (close failed)
+      // is the close verdict's consequence, not another verdict; unstable is no verdict at all
+      // (issue 4: never success or failure). Raw counts are printed too.
+      int obj_same = 0, obj_total = 0;
+      for (size_t i = 0; i < runs[0].size(); ++i)
+        for (size_t p = 0; p < runs[0][i].protocols.size(); ++p) {
+          const ProtocolResult &ra = runs[0][i].protocols[p], &rb = runs[1][i].protocols[p];
+          const Outcome a = ra.outcome, b = rb.outcome;
+          ++raw_total;
+          raw_same += a == b;
+          if (a == Outcome::kUnstable || b == Outcome::kUnstable) ++unstable;
+          if (a == Outcome::kNotRun || b == Outcome::kNotRun || a == Outcome::kUnstable || b == Outcome::kUnstable)
+            continue;
+          ++obj_total;
+          obj_same += a == b;
+          if (a != b)
+            std::printf("  %s %s grasp %d %s: %s -> %s (%.1f mm %.1f deg / %.1f mm %.1f deg)\n", gripper, name,
+                        runs[0][i].grasp_id, ra.protocol.c_str(), OutcomeName(a), OutcomeName(b),
+                        1e3 * ra.max_translation, ra.max_rotation * 180 / 3.14159265358979,
+                        1e3 * rb.max_translation, rb.max_rotation * 180 / 3.14159265358979);
+        }
+      std::printf("%-13s %-10s %d of %d verdicts unchanged at dt/2\n", gripper, name, obj_same, obj_total);
+      same += obj_same;
+      total += obj_total;
+    }
   ASSERT_GT(total, 0);
-  std::printf("time step halving: %d of %d verdicts unchanged (%.1f %%); raw, counting not-run and unstable: %d of %d\n",
-              same, total, 100.0 * same / total, raw_same, raw_total);
+  std::printf("time step halving: %d of %d verdicts unchanged (%.1f %%); raw, counting not-run and unstable: %d of %d "
+              "(%d unstable in either run)\n",
+              same, total, 100.0 * same / total, raw_same, raw_total, unstable);
   EXPECT_GE(double(same) / total, kMinVerdictAgreement);
 }
 

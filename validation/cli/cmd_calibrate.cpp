@@ -15,7 +15,7 @@ constexpr double kSlipTolerance = 0.10;  // issue 4: threshold mass within +-10 
 int RunCalibrate(const std::vector<std::string>& argv) {
   Args args(argv, {"help"});
   if (args.Has("help")) {
-    std::printf("usage: graspcheck calibrate [--grip-force N] [--time-step S] [--out FILE.json]\n"
+    std::printf("usage: graspcheck calibrate [--grip-force N] [--time-step S] [--solver-iterations N] [--out FILE.json]\n"
                 "Checks the simulator against closed-form physics: slip threshold m g = 2 mu F for\n"
                 "mu in {0.3, 0.5, 1.0} (bisected, must be within +-10 %%), a frictionless sphere drops,\n"
                 "a mu = 1 box holds gravity6, a long bar rotates out at low grip force and holds at\n"
@@ -23,15 +23,21 @@ int RunCalibrate(const std::vector<std::string>& argv) {
     return kExitOk;
   }
   if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "grip-force", "time-step", "out"}); !u.empty()) return Fail(kExitUsage, u);
+  if (auto u = args.Unknown({"help", "grip-force", "time-step", "solver-iterations", "out"}); !u.empty()) return Fail(kExitUsage, u);
   SimParams params;
   params.world.time_step = args.GetDouble("time-step", params.world.time_step);
+  const double iterations = args.GetDouble("solver-iterations", params.world.solver_iterations);
   const double F = args.GetDouble("grip-force", 10.0);
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (!(F > 0) || !(params.world.time_step > 0)) return Fail(kExitUsage, "--grip-force and --time-step must be > 0");
+  if (!(iterations >= 1) || iterations != std::floor(iterations) || iterations > 100000)
+    return Fail(kExitUsage, "--solver-iterations must be a whole number >= 1");
+  params.world.solver_iterations = static_cast<int>(iterations);
 
   bool all = true;
-  nlohmann::json report = {{"time_step", params.world.time_step}, {"grip_force", F}};
+  nlohmann::json report = {{"time_step", params.world.time_step},
+                            {"solver_iterations", params.world.solver_iterations},
+                            {"grip_force", F}};
   std::printf("slip threshold: box pinched through its COM, gravity along the pads, F = %.1f N per finger\n", F);
   std::printf("  %-5s %-14s %-14s %-22s %-8s %s\n", "mu", "2muF/g (kg)", "sim (kg)", "bracket (kg)", "error", "verdict");
   for (double mu : {0.3, 0.5, 1.0}) {
