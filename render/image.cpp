@@ -3,11 +3,17 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include <unistd.h>
 
 #include "planner/file_io.h"
 
@@ -116,7 +122,24 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
 Status WritePng(const Image& image, const std::string& path, const PngOptions& options) {
   auto bytes = EncodePng(image, options);
   if (!bytes) return bytes.error();
-  return WriteFileAtomic(path, *bytes);
+  if (options.durable) return WriteFileAtomic(path, *bytes);
+  // Write a temporary file beside the target, then rename it into place (atomic, no fsync).
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid()) + "_" +
+                          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) return MakeError(ErrorCode::kIoError, "cannot create " + tmp + ": " + std::strerror(errno));
+  const bool wrote = std::fwrite(bytes->data(), 1, bytes->size(), f) == bytes->size();
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed) {
+    std::remove(tmp.c_str());
+    return MakeError(ErrorCode::kIoError, "cannot write " + path);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    return MakeError(ErrorCode::kIoError, "cannot rename onto " + path + ": " + why);
+  }
+  return Ok{};
 }
 
 namespace {

@@ -38,6 +38,10 @@ struct PngOptions {
   int compression_level = 6;   // zlib 0..9; 1 is several times faster than 6 for snapshots
   bool fast_filters = false;   // true: only the SUB filter (fast); false: libpng's adaptive choice
   bool keep_alpha = true;      // false, or every pixel opaque: written as RGB (smaller)
+  // WritePng: true flushes the file to disk (fsync) before renaming it into place; false only
+  // renames (still never a torn file, but may be lost in a power cut). Snapshots use false:
+  // thousands of small files, where each fsync cost ~1 ms of CPU and several of waiting.
+  bool durable = true;
 };
 
 // Encodes to PNG bytes in memory. Errors: kRenderFailed (libpng), kInvalidArgument (empty image).

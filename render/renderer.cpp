@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <new>
@@ -34,6 +35,67 @@ void main() {
   v_light = u_light_vp * vec4(p.xyz + normalize(v_n_W) * u_normal_offset, 1.0);
   gl_Position = u_view_proj * p;
 }
+)";
+
+// Per-vertex variant (RenderOptions::per_vertex_lighting): the same Blinn-Phong, hemisphere
+// ambient and lights, evaluated at the vertices for both sides of the surface; the fragment
+// shader only picks the side (llvmpipe's cost is the per-fragment work, ~4x less this way).
+// GROUND: normal +z, the fade evaluated at the vertices of a tessellated disc; no grid.
+const char* kVertexLitVertexBody = R"(
+layout(location = 0) in vec3 a_pos;
+layout(location = 1) in vec3 a_normal;
+uniform mat4 u_model;
+uniform mat3 u_normal_mat;
+uniform mat4 u_view_proj;
+uniform vec4 u_rgba;          // LINEAR albedo, straight alpha
+uniform float u_specular;
+uniform float u_shininess;
+uniform vec2 u_ground_center;
+uniform float u_ground_radius;
+uniform vec3 u_light_dir[4];
+uniform vec3 u_light_color[4];
+uniform vec3 u_ambient_sky;
+uniform vec3 u_ambient_ground;
+uniform vec3 u_eye_W;
+uniform vec4 u_fade_to;
+uniform float u_key_scale;    // 1; 0 draws the surface as the key light's shadow sees it
+out vec4 v_front;
+out vec4 v_back;
+vec4 Shade(vec3 pos, vec3 n, float alpha) {
+  vec3 albedo = u_rgba.rgb;
+  vec3 color = albedo * mix(u_ambient_ground, u_ambient_sky, 0.5 * n.z + 0.5);
+  vec3 v = normalize(u_eye_W - pos);
+  for (int k = 0; k < NUM_LIGHTS; ++k) {
+    vec3 l = u_light_dir[k];
+    float ndl = max(dot(n, l), 0.0);
+    float spec = u_specular * pow(max(dot(n, normalize(l + v)), 0.0), u_shininess) * step(0.0, ndl);
+    float lit = k == 0 ? u_key_scale : 1.0;
+    color += (albedo * ndl + vec3(spec)) * u_light_color[k] * lit;
+  }
+  color = sqrt(clamp(color, 0.0, 1.0));
+  if (u_fade_to.a > 0.0) return vec4(mix(u_fade_to.rgb, color, alpha), 1.0);
+  return vec4(color * alpha, alpha);
+}
+void main() {
+  vec4 p = u_model * vec4(a_pos, 1.0);
+  gl_Position = u_view_proj * p;
+#if GROUND
+  float r = length(p.xy - u_ground_center) / u_ground_radius;
+  v_front = Shade(p.xyz, vec3(0.0, 0.0, 1.0), u_rgba.a * (1.0 - smoothstep(0.55, 1.0, r)));
+  v_back = v_front;
+#else
+  vec3 n = normalize(u_normal_mat * a_normal);
+  v_front = Shade(p.xyz, n, u_rgba.a);
+  v_back = Shade(p.xyz, -n, u_rgba.a);
+#endif
+}
+)";
+
+const char* kVertexLitFragmentBody = R"(
+in vec4 v_front;
+in vec4 v_back;
+out vec4 o_color;
+void main() { o_color = gl_FrontFacing ? v_front : v_back; }
 )";
 
 // The fragment shader's body; variants are compiled with UNLIT, GROUND, SHADOWS and SOFT
@@ -115,9 +177,32 @@ void main() {
 }
 )";
 
+// Projected shadows need a key light at least this high above the horizon (sin of its elevation):
+// lower, the flattened casters would stretch far across the ground.
+constexpr double kMinShadowLightZ = 0.2;
+
+// Projects W points onto the plane z = h along the direction towards the light (L.z > 0):
+// p' = p - L (p.z - h) / L.z.
+Eigen::Matrix4d FlattenOntoGround(const Eigen::Vector3d& L, double h) {
+  Eigen::Matrix4d S = Eigen::Matrix4d::Identity();
+  S(0, 2) = -L.x() / L.z();
+  S(0, 3) = L.x() * h / L.z();
+  S(1, 2) = -L.y() / L.z();
+  S(1, 3) = L.y() * h / L.z();
+  S(2, 2) = 0;
+  S(2, 3) = h;
+  return S;
+}
+
 // Variant bits of the scene shader.
 constexpr int kVariantUnlit = 1, kVariantGround = 2, kVariantShadows = 4, kVariantSoft = 8;
 constexpr int kVariantLightsShift = 4;  // bits 4..6: the number of lights, 0..4
+constexpr int kVariantVertexLit = 1 << 8;
+
+std::string VertexLitHeader(int variant) {
+  return std::string("#version 330 core\n#define GROUND ") + ((variant & kVariantGround) ? "1" : "0") +
+         "\n#define NUM_LIGHTS " + std::to_string((variant >> kVariantLightsShift) & 7) + "\n";
+}
 
 std::string FragmentSource(int variant) {
   std::string src = "#version 330 core\n";
@@ -125,7 +210,7 @@ std::string FragmentSource(int variant) {
   src += std::string("#define GROUND ") + ((variant & kVariantGround) ? "1" : "0") + "\n";
   src += std::string("#define SHADOWS ") + ((variant & kVariantShadows) ? "1" : "0") + "\n";
   src += std::string("#define SOFT ") + ((variant & kVariantSoft) ? "1" : "0") + "\n";
-  src += "#define NUM_LIGHTS " + std::to_string(variant >> kVariantLightsShift) + "\n";
+  src += "#define NUM_LIGHTS " + std::to_string((variant >> kVariantLightsShift) & 7) + "\n";
   return src + kFragmentShaderBody;
 }
 
@@ -318,6 +403,8 @@ struct Renderer::Impl {
   long long tile_counter = 0;
   GLuint shadow_program = 0;
   GLuint ground_vao = 0, ground_vbo = 0;
+  GLuint disc_vao = 0, disc_vbo = 0;  // unit disc in rings (per-vertex fade), for per-vertex lighting
+  GLsizei disc_vertices = 0;
   GLuint shadow_fbo = 0, shadow_tex = 0;
   int shadow_size = 0;
   int max_samples = 1;
@@ -335,6 +422,8 @@ struct Renderer::Impl {
     if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
     if (ground_vbo) glDeleteBuffers(1, &ground_vbo);
     if (ground_vao) glDeleteVertexArrays(1, &ground_vao);
+    if (disc_vbo) glDeleteBuffers(1, &disc_vbo);
+    if (disc_vao) glDeleteVertexArrays(1, &disc_vao);
     for (auto& [bits, p] : programs) glDeleteProgram(p.id);
     if (shadow_program) glDeleteProgram(shadow_program);
     OSMesaDestroyContext(ctx);
@@ -354,8 +443,10 @@ struct Renderer::Impl {
   Expected<Program*> UseVariant(int variant) {
     auto it = programs.find(variant);
     if (it == programs.end()) {
-      const std::string fs = FragmentSource(variant);
-      auto p = LinkProgram(kVertexShader, fs.c_str());
+      const bool vertex_lit = (variant & kVariantVertexLit) && !(variant & kVariantUnlit);
+      const std::string vs = vertex_lit ? VertexLitHeader(variant) + kVertexLitVertexBody : std::string(kVertexShader);
+      const std::string fs = vertex_lit ? VertexLitHeader(variant) + kVertexLitFragmentBody : FragmentSource(variant);
+      auto p = LinkProgram(vs.c_str(), fs.c_str());
       if (!p) return p.error();
       Program prog;
       prog.id = *p;
@@ -383,6 +474,14 @@ struct Renderer::Impl {
   }
 
   Status Init() {
+    // Mesa 22.3's OSMesa dereferences a null screen when GALLIUM_DRIVER names a driver it does
+    // not have (a crash inside OSMesaCreateContextAttribs): refuse such names up front.
+    if (const char* driver = std::getenv("GALLIUM_DRIVER"); driver && *driver) {
+      const std::string d = driver;
+      if (d != "llvmpipe" && d != "softpipe" && d != "swr" && d != "zink" && d != "d3d12")
+        return MakeError(ErrorCode::kRenderFailed, "cannot create an OSMesa context: GALLIUM_DRIVER=" + d +
+                                                       " is not a software driver OSMesa has (unset it, or use llvmpipe or softpipe)");
+    }
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
                            OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
@@ -400,7 +499,8 @@ struct Renderer::Impl {
     OSMesaPixelStore(OSMESA_Y_UP, 1);
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
-    if (auto p = UseVariant(3 << kVariantLightsShift); !p) return p.error();  // lit, default lights: fail early if GLSL does not build
+    // The cheapest variant, to fail early if GLSL does not build; the others compile on first use.
+    if (auto p = UseVariant(kVariantUnlit); !p) return p.error();
     auto sp = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
     if (!sp) return sp.error();
     shadow_program = *sp;
@@ -412,6 +512,26 @@ struct Renderer::Impl {
     glGenBuffers(1, &ground_vbo);
     glBindBuffer(GL_ARRAY_BUFFER, ground_vbo);
     glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
+    SetAttribs();
+    // Disc: rings where the fade's smoothstep(0.55, 1, r) bends, so linear interpolation follows it.
+    const float rings[] = {0.0f, 0.3f, 0.55f, 0.65f, 0.75f, 0.85f, 0.93f, 1.0f};
+    constexpr int kSegments = 48;
+    std::vector<float> disc;
+    auto push = [&disc](float r, int k) {
+      const double a = 2 * 3.14159265358979323846 * k / kSegments;
+      disc.insert(disc.end(), {static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)), 0, 0, 0, 1});
+    };
+    for (size_t i = 0; i + 1 < sizeof(rings) / sizeof(rings[0]); ++i)
+      for (int k = 0; k < kSegments; ++k) {
+        push(rings[i], k); push(rings[i + 1], k); push(rings[i + 1], k + 1);
+        if (rings[i] > 0) { push(rings[i], k); push(rings[i + 1], k + 1); push(rings[i], k + 1); }
+      }
+    disc_vertices = static_cast<GLsizei>(disc.size() / 6);
+    glGenVertexArrays(1, &disc_vao);
+    glBindVertexArray(disc_vao);
+    glGenBuffers(1, &disc_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, disc_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(disc.size() * sizeof(float)), disc.data(), GL_STATIC_DRAW);
     SetAttribs();
     glBindVertexArray(0);
     const GLenum e = glGetError();
@@ -612,8 +732,29 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   for (const auto& l : lights)
     light_dirs_W.push_back((l.camera_frame ? Eigen::Vector3d(camera.X_WC.linear() * l.towards_light) : l.towards_light).normalized());
 
+  // Nearest first: llvmpipe tests depth before shading, so hidden fragments cost little.
+  std::stable_sort(opaque.begin(), opaque.end(), [](const Prepared& a, const Prepared& b) { return a.depth < b.depth; });
+  const bool vertex_lit = options.per_vertex_lighting;
+  const bool opaque_bg = !options.transparent_background && scene.background[3] >= 1;
+  // Per-vertex mode: flattened casters instead of a shadow map (opaque, so overlaps do not darken twice).
+  const bool projected_shadows = vertex_lit && options.shadows && !lights.empty() && !opaque.empty() &&
+                                 scene.ground.enabled && opaque_bg && light_dirs_W[0].z() > kMinShadowLightZ;
+  const bool backdrop = vertex_lit && scene.ground.enabled && scene.ground.backdrop && opaque_bg;
+  // Backdrop colours: the ground's diffuse shading with and without the key light (as the
+  // shaders compute it, specular left out), gamma 2 encoded.
+  Eigen::Vector3d backdrop_lit = Eigen::Vector3d::Zero(), backdrop_shadow = Eigen::Vector3d::Zero();
+  if (backdrop) {
+    const Eigen::Vector4d& g = scene.ground.rgba;
+    const Eigen::Vector3d albedo(g[0] * g[0], g[1] * g[1], g[2] * g[2]);
+    Eigen::Vector3d key = Eigen::Vector3d::Zero(), rest = scene.ambient_sky;
+    for (size_t k = 0; k < std::min<size_t>(lights.size(), 4); ++k)
+      (k == 0 ? key : rest) += std::max(light_dirs_W[k].z(), 0.0) * lights[k].color;
+    auto encode = [](const Eigen::Vector3d& c) { return c.cwiseMax(0.0).cwiseMin(1.0).cwiseSqrt().eval(); };
+    backdrop_lit = encode(albedo.cwiseProduct(key + rest));
+    backdrop_shadow = encode(albedo.cwiseProduct(rest));
+  }
   // Shadow pass (tile-independent).
-  const bool shadows = options.shadows && !lights.empty() && !opaque.empty();
+  const bool shadows = !vertex_lit && options.shadows && !lights.empty() && !opaque.empty();
   Eigen::Matrix4d light_vp = Eigen::Matrix4d::Identity();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -660,7 +801,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, shadows ? I.shadow_tex : 0);
   // Every variant used in a tile gets the frame's and the tile's uniforms once.
-  const int frame_bits = (shadows ? kVariantShadows : 0) | (shadows && options.soft_shadows ? kVariantSoft : 0) |
+  const int frame_bits = (vertex_lit ? kVariantVertexLit : 0) | (shadows ? kVariantShadows : 0) | (shadows && options.soft_shadows ? kVariantSoft : 0) |
                          (static_cast<int>(std::min<size_t>(lights.size(), 4)) << kVariantLightsShift);
   Eigen::Matrix4d view_proj = P * V;
   long long tile_stamp = 0;
@@ -684,6 +825,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     if (options.transparent_background || bg[3] < 1) glUniform4f(I.U("u_fade_to"), 0, 0, 0, 0);
     else glUniform4f(I.U("u_fade_to"), bg[0], bg[1], bg[2], 1);
     I.SetMatrix4("u_view_proj", view_proj);
+    glUniform1f(I.U("u_key_scale"), 1.0f);
   };
   auto use_variant = [&](int bits) -> Status {
     auto prog = I.UseVariant(bits);
@@ -715,6 +857,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       glBindFramebuffer(GL_FRAMEBUFFER, I.fb.msaa_fbo);
       glViewport(0, 0, cw * ss, ch * ss);
       if (options.transparent_background) glClearColor(0, 0, 0, 0);
+      else if (backdrop) glClearColor(backdrop_lit.x(), backdrop_lit.y(), backdrop_lit.z(), 1);
       else glClearColor(bg[0] * bg[3], bg[1] * bg[3], bg[2] * bg[3], bg[3]);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
       view_proj = crop * P * V;
@@ -733,8 +876,24 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
         I.DrawMesh(*p.gpu, p.item->X_WM);
       }
       glDisable(GL_CULL_FACE);
+      if (backdrop && projected_shadows) {
+        // Flattened casters in the backdrop's shadow colour (flat: the backdrop has no shading).
+        Material sm;
+        sm.unlit = true;
+        sm.rgba << backdrop_shadow, 1.0;
+        if (auto st = use_material(sm, false); !st) return st.error();
+        const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
+        glDepthFunc(GL_LEQUAL);
+        for (const auto& p : opaque) {
+          if (!p.item->material.cast_shadow) continue;
+          I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
+          glBindVertexArray(p.gpu->vao);
+          glDrawElements(GL_TRIANGLES, p.gpu->index_count, GL_UNSIGNED_INT, nullptr);
+        }
+        glDepthFunc(GL_LESS);
+      }
       // The ground after the opaque items, so the depth test skips the pixels they cover.
-      if (scene.ground.enabled) {
+      if (scene.ground.enabled && !backdrop) {
         // Over an opaque background the fade is computed in the shader: no blending needed.
         if (options.transparent_background || bg[3] < 1) glEnable(GL_BLEND);
         Material gm;
@@ -745,8 +904,26 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
         I.SetMatrix4("u_model", X_W_ground.matrix());
         const Eigen::Matrix3f nm = Eigen::Matrix3f::Identity();
         glUniformMatrix3fv(I.U("u_normal_mat"), 1, GL_FALSE, nm.data());
-        glBindVertexArray(I.ground_vao);
-        glDrawArrays(GL_TRIANGLES, 0, 6);
+        glBindVertexArray(vertex_lit ? I.disc_vao : I.ground_vao);
+        glDrawArrays(GL_TRIANGLES, 0, vertex_lit ? I.disc_vertices : 6);
+        if (projected_shadows) {
+          // The casters flattened onto z = ground along the key light, shaded as the ground
+          // without the key light; pulled towards the camera so they win over the ground.
+          const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
+          glUniform1f(I.U("u_key_scale"), 0.0f);
+          glEnable(GL_POLYGON_OFFSET_FILL);
+          glPolygonOffset(-1.0f, -4.0f);
+          glDepthFunc(GL_LEQUAL);
+          for (const auto& p : opaque) {
+            if (!p.item->material.cast_shadow) continue;
+            I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
+            glBindVertexArray(p.gpu->vao);
+            glDrawElements(GL_TRIANGLES, p.gpu->index_count, GL_UNSIGNED_INT, nullptr);
+          }
+          glDepthFunc(GL_LESS);
+          glDisable(GL_POLYGON_OFFSET_FILL);
+          glUniform1f(I.U("u_key_scale"), 1.0f);
+        }
       }
       glEnable(GL_BLEND);
       // Translucent shells: without depth writes, inner (back) faces first, then outer faces.

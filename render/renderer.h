@@ -48,6 +48,10 @@ struct GroundPlane {
   double radius = 0;             // m, fades out towards this distance from the scene centre; 0 = auto
   Eigen::Vector4d rgba = Eigen::Vector4d(0.86, 0.86, 0.84, 1.0);
   double grid_spacing = 0;       // m, grid line spacing; 0 = auto, < 0 = no grid
+  // With RenderOptions::per_vertex_lighting over an opaque background: the plane is not drawn
+  // but fills the whole background with its lit colour (no fade, grid or horizon), and shadows
+  // fall on it; nearly free, where a plane across the picture costs most of a small snapshot.
+  bool backdrop = false;
 };
 
 struct RenderScene {
@@ -74,6 +78,11 @@ struct RenderOptions {
   bool shadows = true;              // shadow map from the first light
   int shadow_map_size = 2048;       // texels per side
   bool soft_shadows = true;         // 4 filtered taps (figures); false: 1 tap (snapshots, faster)
+  // Cheap shading for many small pictures (snapshots): Blinn-Phong evaluated at the vertices
+  // (same lights and materials), the ground as a disc without grid lines, and shadows as the
+  // opaque casters flattened onto the ground along the key light (no shadow map; none over a
+  // transparent background). About 3x cheaper per pixel on llvmpipe.
+  bool per_vertex_lighting = false;
 };
 
 // Largest image: each side and the pixel count (the output must fit in memory).

@@ -64,6 +64,7 @@ Expected<Image> RenderSnapshot(Renderer& renderer, const SnapshotScene& s, const
   RenderScene scene;
   scene.items = s.static_items;
   scene.ground = s.ground;
+  scene.ground.backdrop = s.params.backdrop_ground;
   Material om;
   om.rgba = figure_colors::kObject;
   AddMesh(&scene, s.object_O, frame.X_WO, om);
@@ -75,6 +76,7 @@ Expected<Image> RenderSnapshot(Renderer& renderer, const SnapshotScene& s, const
   opt.shadows = s.params.shadows;
   opt.shadow_map_size = s.params.shadow_map_size;
   opt.soft_shadows = false;
+  opt.per_vertex_lighting = s.params.per_vertex_lighting;
   auto img = renderer.Render(scene, s.camera, opt);
   if (!img) return img.error();
   const Rgba8 c = OutcomeColor(frame.outcome);
@@ -112,6 +114,7 @@ Expected<std::vector<std::string>> RenderTrialSnapshots(const SnapshotScene& sce
   PngOptions po;
   po.compression_level = scene.params.png_compression;
   po.fast_filters = true;
+  po.durable = false;  // still atomic (rename); an fsync per picture would cost more than drawing it
   for (size_t i = 0; i < frames.size(); ++i) {
     auto img = RenderSnapshot(**renderer, scene, frames[i]);
     if (!img) return img.error();

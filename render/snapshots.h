@@ -29,8 +29,8 @@
 namespace graspcheck {
 
 struct SnapshotParams {
-  int width = 400;               // a contact-sheet cell shows ~240 px; 640x480 costs 2.4x more
-  int height = 300;
+  int width = 240;               // one contact-sheet cell (SheetParams::cell_width); 400x300 costs ~2x more
+  int height = 180;
   int msaa_samples = 4;
   bool shadows = true;
   int shadow_map_size = 512;      // texels per side of the key light's shadow map (1024: ~5 ms more at 640x480, alike to the eye)
@@ -38,6 +38,8 @@ struct SnapshotParams {
   int png_compression = 1;       // zlib level: 1 is fast and still small for flat-shaded pictures
   int frame_thickness = 0;       // px of the outcome frame; 0 = auto (1.2% of the smaller side)
   bool label = true;             // "close: held" in the top-left corner (stb_truetype)
+  bool per_vertex_lighting = true;  // RenderOptions::per_vertex_lighting: ~3x cheaper, no grid; false: figure quality
+  bool backdrop_ground = true;   // GroundPlane::backdrop: the floor fills the background (with per-vertex lighting)
 };
 
 // Everything fixed for one object: meshes (kept on the GPU across trials), the obstacles and

@@ -4,6 +4,7 @@
 // of the same size when ../shared/corpus is absent.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -138,6 +139,61 @@ void BM_SnapshotWritten(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
+// A validate --snapshots frame: the bundled mug (assets/objects/mug.obj) and the parallel-jaw
+// gripper, no table, with the validate hook's scene; args width, height, msaa, shadows, png
+// (0: render only; 1: encode; 2: encode and write atomically as RenderTrialSnapshots does).
+struct ValidateScene {
+  std::unique_ptr<GripperModel> gripper;
+  std::unique_ptr<SnapshotScene> scene;
+  TriangleMesh object;
+};
+ValidateScene& Validate() {
+  static ValidateScene v = [] {
+    ValidateScene s;
+    s.object = LoadMesh(std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/mug.obj").value().mesh;
+    s.gripper = std::make_unique<GripperModel>(LoadGripper("parallel_jaw").value());
+    s.scene = std::make_unique<SnapshotScene>(MakeSnapshotScene(s.object, Eigen::Isometry3d::Identity(), *s.gripper, nullptr).value());
+    return s;
+  }();
+  return v;
+}
+SnapshotFrame ValidateFrame(int i) {
+  const ValidateScene& v = Validate();
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear() = (Eigen::AngleAxisd(0.05 * (i % 20), Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  X_WG.translation() = Eigen::Vector3d(0, 0, 0.15);
+  return MakeSnapshotFrame("close", Eigen::Isometry3d::Identity(), *v.gripper, X_WG, OpenConfiguration(*v.gripper),
+                           i % 3 ? "held" : "dropped");
+}
+void BM_ValidateSnapshot(benchmark::State& state) {
+  SnapshotScene scene = *Validate().scene;
+  scene.params.width = static_cast<int>(state.range(0));
+  scene.params.height = static_cast<int>(state.range(1));
+  scene.params.msaa_samples = static_cast<int>(state.range(2));
+  scene.params.shadows = state.range(3) != 0;
+  const int png = static_cast<int>(state.range(4));
+  Renderer* r = ThreadRenderer().value();
+  const std::string dir = (std::filesystem::temp_directory_path() / "graspcheck_render_bench_v").string();
+  PngOptions po;
+  po.compression_level = scene.params.png_compression;
+  po.fast_filters = true;
+  int i = 0;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    if (png == 2) {
+      auto paths = RenderTrialSnapshots(scene, {ValidateFrame(i++)}, dir, "bench");
+      benchmark::DoNotOptimize(paths.value().size());
+      continue;
+    }
+    auto img = RenderSnapshot(*r, scene, ValidateFrame(i++));
+    if (png == 1) bytes = EncodePng(img.value(), po).value().size();
+    benchmark::DoNotOptimize(img.value().rgba.data());
+  }
+  state.counters["png_kB"] = bytes / 1024.0;
+  std::filesystem::remove_all(dir);
+}
+
 void BM_PngEncode(benchmark::State& state) {
   Renderer* r = ThreadRenderer().value();
   const Image img = RenderSnapshot(*r, *Bench().snapshot, Frame(0)).value();
@@ -158,6 +214,11 @@ BENCHMARK(BM_SnapshotWithPng)->ArgName("shadows")->Arg(1)->Arg(0)->Unit(benchmar
 BENCHMARK(BM_SnapshotWithPng)->ArgName("shadows")->Arg(1)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 // 640x480 as in the issue; 400x300 is validate --snapshots' default.
 BENCHMARK(BM_SnapshotWritten)->Args({640, 480})->Args({400, 300})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_ValidateSnapshot)->ArgNames({"w", "h", "msaa", "shadows", "png"})
+    ->Args({400, 300, 4, 1, 0})->Args({400, 300, 4, 1, 1})->Args({400, 300, 4, 1, 2})
+    ->Args({400, 300, 4, 0, 0})->Args({400, 300, 1, 1, 0})->Args({400, 300, 1, 0, 0})
+    ->Args({240, 180, 4, 1, 0})->Args({240, 180, 4, 1, 1})->Args({240, 180, 4, 1, 2})->Args({240, 180, 1, 0, 0})
+    ->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PngEncode)->Args({1, 1})->Args({3, 1})->Args({6, 0})->Args({9, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
@@ -165,6 +226,26 @@ BENCHMARK(BM_PngEncode)->Args({1, 1})->Args({3, 1})->Args({6, 0})->Args({9, 0})-
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  // Cold start, as the first snapshot of a validate run pays it: context, shader compilation.
+  {
+    using C = std::chrono::steady_clock;
+    const auto& v = graspcheck::Validate();
+    const auto t0 = C::now();
+    const std::clock_t c0 = std::clock();
+    auto r0 = graspcheck::ThreadRenderer();
+    const auto t1 = C::now();
+    const std::clock_t c1 = std::clock();
+    auto i0 = graspcheck::RenderSnapshot(*r0.value(), *v.scene, graspcheck::ValidateFrame(0));
+    const auto t2 = C::now();
+    const std::clock_t c2 = std::clock();
+    auto i1 = graspcheck::RenderSnapshot(*r0.value(), *v.scene, graspcheck::ValidateFrame(1));
+    const auto t3 = C::now();
+    const std::clock_t c3 = std::clock();
+    auto ms = [](C::duration d) { return 1e3 * std::chrono::duration<double>(d).count(); };
+    auto cms = [](std::clock_t a, std::clock_t b) { return 1e3 * static_cast<double>(b - a) / CLOCKS_PER_SEC; };
+    std::printf("cold start (validate scene %dx%d): context %.1f ms (cpu %.1f), first snapshot %.1f ms (cpu %.1f), second %.1f ms (cpu %.1f)\n",
+                v.scene->params.width, v.scene->params.height, ms(t1 - t0), cms(c0, c1), ms(t2 - t1), cms(c1, c2), ms(t3 - t2), cms(c2, c3));
+  }
   const auto& b = graspcheck::Bench();
   auto r = graspcheck::ThreadRenderer();
   std::printf("render_bench: %zu triangles (%s + %s), 640x480, 4x MSAA; %s\n", b.triangles, b.what.c_str(),

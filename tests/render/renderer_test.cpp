@@ -1,4 +1,6 @@
 // Exact checks of the OSMesa renderer that need no golden image.
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -226,6 +228,130 @@ TEST(Renderer, TooLargeImageIsAClearError) {
   EXPECT_FALSE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
   opt.width = 0;
   EXPECT_FALSE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
+}
+
+TEST(Renderer, NoContextIsAClearError) {
+  // A GALLIUM_DRIVER that OSMesa does not have: Mesa itself would crash; we get an error.
+  const char* old = std::getenv("GALLIUM_DRIVER");
+  const std::string saved = old ? old : "";
+  setenv("GALLIUM_DRIVER", "no_such_driver", 1);
+  auto r = Renderer::Create();
+  if (old) setenv("GALLIUM_DRIVER", saved.c_str(), 1);
+  else unsetenv("GALLIUM_DRIVER");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kRenderFailed);
+  EXPECT_NE(r.error().message.find("GALLIUM_DRIVER"), std::string::npos) << r.error().message;
+}
+
+// Per-vertex lighting (snapshots). The clear colour and flat unlit shadows are quantised once
+// to 8 bits: they match the float formula to within one level.
+constexpr int kUnormLevels = 1;
+
+// One world-frame light straight down... or tilted: the ground's backdrop colour in closed form.
+RenderScene BackdropScene(const Eigen::Vector3d& towards_light_W) {
+  RenderScene scene;
+  DirectionalLight key;
+  key.camera_frame = false;
+  key.towards_light = towards_light_W.normalized();
+  key.color = Eigen::Vector3d::Constant(0.5);
+  scene.lights = {key};
+  scene.ambient_sky = Eigen::Vector3d::Constant(0.2);
+  scene.ground.enabled = true;
+  scene.ground.backdrop = true;
+  scene.ground.rgba = Eigen::Vector4d(0.6, 0.5, 0.4, 1);
+  return scene;
+}
+
+// sqrt(albedo^2 * light) in 8 bits, as the shaders encode (gamma 2).
+Rgba8 Encoded(const Eigen::Vector4d& rgba, double light) {
+  auto c = [&](double a) { return static_cast<uint8_t>(std::lround(255 * std::sqrt(std::min(1.0, a * a * light)))); };
+  return Rgba8{c(rgba[0]), c(rgba[1]), c(rgba[2]), 255};
+}
+
+void ExpectNear(const Rgba8& got, const Rgba8& want, int levels, const std::string& where) {
+  EXPECT_LE(std::abs(got.r - want.r), levels) << where;
+  EXPECT_LE(std::abs(got.g - want.g), levels) << where;
+  EXPECT_LE(std::abs(got.b - want.b), levels) << where;
+}
+
+Camera TopCamera(double height) {
+  return LookAt(Eigen::Vector3d(0, 0, height), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()).value();
+}
+
+TEST(PerVertexLighting, BackdropIsTheGroundsLitColour) {
+  // Light straight down: n.l = 1, so every pixel is sqrt(albedo^2 (ambient 0.2 + 0.5)).
+  const RenderScene scene = BackdropScene(Eigen::Vector3d::UnitZ());
+  RenderOptions opt;
+  opt.width = 64;
+  opt.height = 48;
+  opt.per_vertex_lighting = true;
+  auto img = R().Render(scene, TopCamera(2.0), opt);
+  ASSERT_TRUE(img.ok()) << img.error().ToString();
+  const Rgba8 want = Encoded(scene.ground.rgba, 0.7);
+  for (int y = 0; y < img->height; y += 7)
+    for (int x = 0; x < img->width; x += 5) ExpectNear(img->at(x, y), want, kUnormLevels, std::to_string(x) + "," + std::to_string(y));
+}
+
+TEST(PerVertexLighting, ShadowFallsWhereTheKeyLightProjectsTheCaster) {
+  // A 0.1 m cube centred 0.5 m above the ground, light towards (1, 0, 1)/sqrt2: its shadow is
+  // the cube moved by -z along x, i.e. around (-0.5, 0, 0); (+0.5, 0, 0) stays lit.
+  RenderScene scene = BackdropScene(Eigen::Vector3d(1, 0, 1));
+  DrawItem cube;
+  cube.mesh = std::make_shared<TriangleMesh>(MakeBoxMesh(Eigen::Vector3d::Constant(0.1)));
+  cube.X_WM.translation() = Eigen::Vector3d(0, 0, 0.5);
+  scene.items.push_back(cube);
+  RenderOptions opt;
+  opt.width = 200;
+  opt.height = 200;
+  opt.per_vertex_lighting = true;
+  const Camera cam = TopCamera(3.0);
+  auto img = R().Render(scene, cam, opt);
+  ASSERT_TRUE(img.ok()) << img.error().ToString();
+  Eigen::Vector2d shadow_uv, lit_uv;
+  ASSERT_TRUE(ProjectToPixel(cam, opt.width, opt.height, Eigen::Vector3d(-0.5, 0, 0), &shadow_uv));
+  ASSERT_TRUE(ProjectToPixel(cam, opt.width, opt.height, Eigen::Vector3d(0.5, 0, 0), &lit_uv));
+  const double nl = 1 / std::sqrt(2.0);
+  ExpectNear(img->at(static_cast<int>(shadow_uv.x()), static_cast<int>(shadow_uv.y())), Encoded(scene.ground.rgba, 0.2),
+             kUnormLevels, "in the shadow");
+  ExpectNear(img->at(static_cast<int>(lit_uv.x()), static_cast<int>(lit_uv.y())), Encoded(scene.ground.rgba, 0.2 + 0.5 * nl),
+             kUnormLevels, "lit");
+  // Without shadows the same pixel is lit.
+  opt.shadows = false;
+  auto plain = R().Render(scene, cam, opt);
+  ASSERT_TRUE(plain.ok());
+  ExpectNear(plain->at(static_cast<int>(shadow_uv.x()), static_cast<int>(shadow_uv.y())),
+             Encoded(scene.ground.rgba, 0.2 + 0.5 * nl), kUnormLevels, "shadows off");
+}
+
+TEST(PerVertexLighting, LooksLikePerPixelShading) {
+  // Same lights and materials evaluated at the vertices: on a 16x32 sphere and a box the
+  // pictures differ only where Gouraud interpolation smears highlights.
+  RenderScene scene = LitScene();
+  scene.items[1].material.rgba[3] = 1;  // opaque ball
+  scene.ground.enabled = false;
+  const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
+  RenderOptions opt;
+  opt.width = 160;
+  opt.height = 120;
+  opt.shadows = false;
+  auto pixel = R().Render(scene, cam, opt);
+  opt.per_vertex_lighting = true;
+  auto vertex = R().Render(scene, cam, opt);
+  ASSERT_TRUE(pixel.ok() && vertex.ok());
+  double sum = 0;
+  int covered = 0;
+  for (int y = 0; y < opt.height; ++y)
+    for (int x = 0; x < opt.width; ++x) {
+      const Rgba8 a = pixel->at(x, y), b = vertex->at(x, y);
+      if (a == (Rgba8{255, 255, 255, 255})) continue;
+      ++covered;
+      sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
+    }
+  ASSERT_GT(covered, 2000);
+  // Mean difference over covered pixels, in 8-bit levels (0.4 measured): highlights move, the
+  // rest agrees; a wrong light, normal or gamma shifts whole faces by tens of levels.
+  constexpr double kMeanLevels = 2;
+  EXPECT_LT(sum / covered, kMeanLevels) << covered;
 }
 
 TEST(Renderer, MeshCacheReleasesDroppedMeshes) {

@@ -1,8 +1,13 @@
 // Snapshots for validate, contact sheets and text labels.
 #include <filesystem>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include "../cli_run.h"
+#include "planner/file_io.h"
 #include "planner/gripper.h"
 #include "planner/primitives.h"
 #include "render/contact_sheet.h"
@@ -81,6 +86,31 @@ TEST(Snapshots, UnwritableFolderIsAnErrorNotACrash) {
   auto paths = RenderTrialSnapshots(F().scene, {Frame("close", "held")}, "/proc/graspcheck_no_such_dir", "x");
   ASSERT_FALSE(paths.ok());
   EXPECT_EQ(paths.error().code, ErrorCode::kIoError);
+}
+
+TEST(Snapshots, NoContextIsRecordedOnEveryTrialAndTheRunSucceeds) {
+  // validate --snapshots where no OSMesa context can be made: trials run, each records why its
+  // snapshots are missing, and the exit code is 0.
+  const std::string dir = TempDir("snapshot_no_context");
+  const std::string src = GRASPCHECK_SOURCE_DIR;
+  auto plan = testing::RunGraspcheck("plan " + src + "/assets/objects/box.obj --candidates 40 --seed 3 --out " + dir + "/plan");
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  auto run = testing::RunShell("GALLIUM_DRIVER=no_such_driver " + std::string(GRASPCHECK_BINARY) + " validate " + dir +
+                               "/plan/grasps.json --out " + dir + "/v --grasps 2 --protocols close --snapshots");
+  ASSERT_EQ(run.code, 0) << run.out;
+  auto trials = ReadFile(dir + "/v/trials.jsonl");
+  ASSERT_TRUE(trials.ok());
+  std::istringstream lines(*trials);
+  std::string line;
+  int n = 0;
+  while (std::getline(lines, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ++n;
+    EXPECT_TRUE(j["snapshots"].empty());
+    EXPECT_NE(j["snapshot_error"].get<std::string>().find("GALLIUM_DRIVER"), std::string::npos) << line;
+  }
+  EXPECT_EQ(n, 2);
+  fs::remove_all(dir);
 }
 
 TEST(Snapshots, BadParametersAreErrors) {
