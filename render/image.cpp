@@ -1,6 +1,7 @@
 #include "render/image.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -104,6 +105,7 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
   png_set_IHDR(png, info, image.width, image.height, 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, std::clamp(options.compression_level, 0, 9));
+  if (options.rle) png_set_compression_strategy(png, Z_RLE);
   if (options.fast_filters) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   if (options.dpi > 0) {
     const auto ppm = static_cast<png_uint_32>(std::lround(options.dpi / 0.0254));

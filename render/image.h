@@ -37,6 +37,7 @@ struct PngOptions {
   double dpi = 0;              // written as pHYs when > 0 (pixels per metre = dpi / 0.0254)
   int compression_level = 6;   // zlib 0..9; 1 is several times faster than 6 for snapshots
   bool fast_filters = false;   // true: only the SUB filter (fast); false: libpng's adaptive choice
+  bool rle = false;            // zlib's Z_RLE strategy (runs only): faster, for flat-shaded pictures
   bool keep_alpha = true;      // false, or every pixel opaque: written as RGB (smaller)
   // WritePng: true flushes the file to disk (fsync) before renaming it into place; false only
   // renames (still never a torn file, but may be lost in a power cut). Snapshots use false:

@@ -4,6 +4,8 @@
 
 #include "render/renderer.h"
 
+#include "planner/convex_hull.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -333,6 +335,12 @@ struct GpuMesh {
   GLsizei index_count = 0;
   Aabb bounds_M;
   bool closed = false;  // back faces of a closed mesh are never visible: cull them
+  // Projected-shadow caster: the mesh's convex hull (closed, a few hundred triangles), made on
+  // first use; when the hull fails (flat mesh), the mesh itself.
+  bool caster_ready = false;
+  GLuint caster_vao = 0, caster_vbo = 0, caster_ibo = 0;
+  GLsizei caster_index_count = 0;
+  bool caster_closed = false;
 };
 
 struct Framebuffers {
@@ -462,6 +470,49 @@ struct Renderer::Impl {
     if (m->ibo) glDeleteBuffers(1, &m->ibo);
     if (m->vao) glDeleteVertexArrays(1, &m->vao);
     m->vbo = m->ibo = m->vao = 0;
+    if (m->caster_vbo) glDeleteBuffers(1, &m->caster_vbo);
+    if (m->caster_ibo) glDeleteBuffers(1, &m->caster_ibo);
+    if (m->caster_vao) glDeleteVertexArrays(1, &m->caster_vao);
+    m->caster_vbo = m->caster_ibo = m->caster_vao = 0;
+    m->caster_ready = false;
+  }
+
+  // Binds the shadow caster of g (its convex hull), building it on first use. Returns the
+  // index count; *closed tells whether back faces may be culled.
+  GLsizei BindCaster(GpuMesh* g, const TriangleMesh& mesh, bool* closed) {
+    if (!g->caster_ready) {
+      g->caster_ready = true;
+      auto hull = ComputeConvexHull(mesh.vertices);
+      if (hull) {
+        std::vector<float> v;
+        v.reserve(hull->vertices.size() * 6);
+        for (const auto& p : hull->vertices)
+          v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), 0, 0, 1});
+        std::vector<uint32_t> idx;
+        idx.reserve(hull->triangles.size() * 3);
+        for (const auto& t : hull->triangles)
+          for (int k = 0; k < 3; ++k) idx.push_back(static_cast<uint32_t>(t[k]));
+        glGenVertexArrays(1, &g->caster_vao);
+        glBindVertexArray(g->caster_vao);
+        glGenBuffers(1, &g->caster_vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, g->caster_vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+        glGenBuffers(1, &g->caster_ibo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->caster_ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
+        SetAttribs();
+        g->caster_index_count = static_cast<GLsizei>(idx.size());
+        g->caster_closed = true;
+      }
+    }
+    if (g->caster_vao) {
+      glBindVertexArray(g->caster_vao);
+      *closed = g->caster_closed;
+      return g->caster_index_count;
+    }
+    glBindVertexArray(g->vao);
+    *closed = g->closed;
+    return g->index_count;
   }
 
   void ReleaseFramebuffers() {
@@ -843,6 +894,32 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     return Ok{};
   };
 
+  // Projected shadows: every caster (its convex hull: a few hundred triangles where the display
+  // mesh may have tens of thousands, at the price of filling holes such as a mug handle's in the
+  // shadow) flattened onto the ground along the key light, with the current program and material. All lie in one plane, so GL_LESS lets the first layer at a
+  // pixel through and rejects the rest before shading. A closed mesh's shadow is the shadow of
+  // its light-facing triangles alone, and those keep their winding seen from above: cull the rest.
+  auto draw_flattened_casters = [&]() {
+    const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
+    const bool eye_above = eye_W.z() > scene.ground.z;
+    glDepthFunc(GL_LESS);
+    for (const auto& p : opaque) {
+      if (!p.item->material.cast_shadow) continue;
+      bool closed = false;
+      const GLsizei count = I.BindCaster(const_cast<GpuMesh*>(p.gpu), *p.item->mesh, &closed);
+      if (closed) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(((p.item->X_WM.linear().determinant() > 0) == eye_above) ? GL_BACK : GL_FRONT);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+      I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
+      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    }
+    glDisable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  };
+
   for (int ty = 0; ty < H; ty += th) {
     for (int tx = 0; tx < W; tx += tw) {
       const int cw = std::min(tw, W - tx), ch = std::min(th, H - ty);
@@ -882,15 +959,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
         sm.unlit = true;
         sm.rgba << backdrop_shadow, 1.0;
         if (auto st = use_material(sm, false); !st) return st.error();
-        const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
-        glDepthFunc(GL_LEQUAL);
-        for (const auto& p : opaque) {
-          if (!p.item->material.cast_shadow) continue;
-          I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
-          glBindVertexArray(p.gpu->vao);
-          glDrawElements(GL_TRIANGLES, p.gpu->index_count, GL_UNSIGNED_INT, nullptr);
-        }
-        glDepthFunc(GL_LESS);
+        draw_flattened_casters();
       }
       // The ground after the opaque items, so the depth test skips the pixels they cover.
       if (scene.ground.enabled && !backdrop) {
@@ -909,18 +978,10 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
         if (projected_shadows) {
           // The casters flattened onto z = ground along the key light, shaded as the ground
           // without the key light; pulled towards the camera so they win over the ground.
-          const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
           glUniform1f(I.U("u_key_scale"), 0.0f);
           glEnable(GL_POLYGON_OFFSET_FILL);
           glPolygonOffset(-1.0f, -4.0f);
-          glDepthFunc(GL_LEQUAL);
-          for (const auto& p : opaque) {
-            if (!p.item->material.cast_shadow) continue;
-            I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
-            glBindVertexArray(p.gpu->vao);
-            glDrawElements(GL_TRIANGLES, p.gpu->index_count, GL_UNSIGNED_INT, nullptr);
-          }
-          glDepthFunc(GL_LESS);
+          draw_flattened_casters();
           glDisable(GL_POLYGON_OFFSET_FILL);
           glUniform1f(I.U("u_key_scale"), 1.0f);
         }

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <algorithm>
+#include <time.h>
 #include <filesystem>
 #include <memory>
 
@@ -87,6 +89,12 @@ SnapshotFrame Frame(int i) {
   return MakeSnapshotFrame("close", X_WO, *b.gripper, X_WG, OpenConfiguration(*b.gripper), i % 3 ? "held" : "slipped");
 }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void BM_SnapshotRenderOnly(benchmark::State& state) {
   Renderer* r = ThreadRenderer().value();
   int i = 0;
@@ -102,17 +110,26 @@ void BM_SnapshotWithPng(benchmark::State& state) {
   Renderer* r = ThreadRenderer().value();
   SnapshotScene scene = *Bench().snapshot;
   scene.params.shadows = state.range(0) != 0;
+  // 1: the snapshot default (per-vertex lighting, backdrop floor, projected shadows);
+  // 0: figure quality (per-pixel lighting, shadow map, ground plane with grid and fade).
+  scene.params.per_vertex_lighting = scene.params.backdrop_ground = state.range(1) != 0;
   const std::clock_t c0 = std::clock();  // process CPU time: includes llvmpipe's worker threads
   PngOptions po;
   po.compression_level = Bench().snapshot->params.png_compression;
   po.fast_filters = true;
   int i = 0;
   size_t bytes = 0;
+  double png_s = 0;
+  const double t0 = ThreadCpuSeconds();
   for (auto _ : state) {
     auto img = RenderSnapshot(*r, scene, Frame(i++));
+    const double p0 = ThreadCpuSeconds();
     auto png = EncodePng(img.value(), po);
+    png_s += ThreadCpuSeconds() - p0;
     bytes = png.value().size();
   }
+  // Share of this thread's CPU spent encoding PNGs (rendering runs on it too: LP_NUM_THREADS=0).
+  state.counters["png_%"] = benchmark::Counter(100 * png_s / std::max(1e-9, ThreadCpuSeconds() - t0), benchmark::Counter::kAvgThreads);
   state.counters["images/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["png_kB"] = benchmark::Counter(bytes / 1024.0, benchmark::Counter::kAvgThreads);
   state.counters["triangles"] = benchmark::Counter(static_cast<double>(Bench().triangles), benchmark::Counter::kAvgThreads);
@@ -124,7 +141,7 @@ void BM_SnapshotWithPng(benchmark::State& state) {
       benchmark::Counter(1e3 * cpu_s / (static_cast<double>(state.iterations()) * state.threads()), benchmark::Counter::kAvgThreads);
 }
 
-// What validate --snapshots pays per trial frame: render, encode and write atomically (fsync).
+// What validate --snapshots pays per trial frame: render, encode and write (rename, no fsync).
 void BM_SnapshotWritten(benchmark::State& state) {
   SnapshotScene scene = *Bench().snapshot;
   scene.params.width = static_cast<int>(state.range(0));
@@ -194,12 +211,16 @@ void BM_ValidateSnapshot(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
+// Args: zlib level, SUB filter only, Z_RLE, picture (0: the 640x480 bench snapshot; 1: a
+// validate snapshot at its default size).
 void BM_PngEncode(benchmark::State& state) {
   Renderer* r = ThreadRenderer().value();
-  const Image img = RenderSnapshot(*r, *Bench().snapshot, Frame(0)).value();
+  const Image img = state.range(3) ? RenderSnapshot(*r, *Validate().scene, ValidateFrame(0)).value()
+                                   : RenderSnapshot(*r, *Bench().snapshot, Frame(0)).value();
   PngOptions po;
   po.compression_level = static_cast<int>(state.range(0));
   po.fast_filters = state.range(1) != 0;
+  po.rle = state.range(2) != 0;
   size_t bytes = 0;
   for (auto _ : state) bytes = EncodePng(img, po).value().size();
   state.counters["images/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -207,19 +228,23 @@ void BM_PngEncode(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SnapshotRenderOnly)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_SnapshotWithPng)->ArgName("shadows")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_SnapshotWithPng)->ArgNames({"shadows", "per_vertex"})->Args({1, 1})->Args({1, 0})->Args({0, 1})->Args({0, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 // Two threads, one OSMesa context each (ThreadRenderer), as validate --snapshots renders from
 // its workers; images/s is the sum over both. Run with LP_NUM_THREADS=0 (or 1, as `run` sets
 // it) so that llvmpipe does not add rasteriser threads of its own to each context.
-BENCHMARK(BM_SnapshotWithPng)->ArgName("shadows")->Arg(1)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-// 640x480 as in the issue; 400x300 is validate --snapshots' default.
-BENCHMARK(BM_SnapshotWritten)->Args({640, 480})->Args({400, 300})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_SnapshotWithPng)->ArgNames({"shadows", "per_vertex"})->Args({1, 1})->Args({1, 0})->Threads(2)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+// 640x480 as in the issue; 240x180 is validate --snapshots' default.
+BENCHMARK(BM_SnapshotWritten)->Args({640, 480})->Args({240, 180})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_ValidateSnapshot)->ArgNames({"w", "h", "msaa", "shadows", "png"})
     ->Args({400, 300, 4, 1, 0})->Args({400, 300, 4, 1, 1})->Args({400, 300, 4, 1, 2})
     ->Args({400, 300, 4, 0, 0})->Args({400, 300, 1, 1, 0})->Args({400, 300, 1, 0, 0})
     ->Args({240, 180, 4, 1, 0})->Args({240, 180, 4, 1, 1})->Args({240, 180, 4, 1, 2})->Args({240, 180, 1, 0, 0})
     ->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_PngEncode)->Args({1, 1})->Args({3, 1})->Args({6, 0})->Args({9, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngEncode)->ArgNames({"level", "sub", "rle", "small"})
+    ->Args({1, 1, 0, 0})->Args({1, 1, 1, 0})->Args({1, 0, 1, 0})->Args({3, 1, 0, 0})->Args({6, 0, 0, 0})->Args({9, 0, 0, 0})
+    ->Args({1, 1, 0, 1})->Args({1, 1, 1, 1})->Args({1, 0, 1, 1})->Args({1, 0, 0, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace graspcheck
