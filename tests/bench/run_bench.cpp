@@ -9,6 +9,8 @@
 #include <fstream>
 #include <random>
 
+#include <sys/resource.h>
+
 #include "planner/gripper.h"
 #include "validation/run.h"
 #include "validation/statistics.h"
@@ -84,9 +86,26 @@ std::string ReadAll(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// The real pipeline with 1 and 2 jobs: end-to-end trials/s and speedup. The suite is
+// CPU seconds (user + system) of this process so far, every thread.
+double ProcessCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+std::string LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+// The real pipeline with 1 and 2 jobs: end-to-end trials/s and speedup, and the CPU seconds
+// of each (equal work: the speedup is parallelism, not less work). The suite is
 // assets/suites/$GRASPCHECK_BENCH_SUITE.json (default: the default suite, the README's run).
+// The load average is printed: on a shared machine the wall times mean little above ~1.
 void BM_PipelineJobsSpeedup(benchmark::State& state) {
+  setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);  // as `graspcheck run` does (cmd_run.cpp)
   auto pipeline = MakeDefaultPipeline();
   if (!pipeline) {
     state.SkipWithError(pipeline.error().ToString().c_str());
@@ -100,7 +119,8 @@ void BM_PipelineJobsSpeedup(benchmark::State& state) {
     return;
   }
   for (auto _ : state) {
-    double seconds[3] = {0, 0, 0};
+    double seconds[3] = {0, 0, 0}, cpu[3] = {0, 0, 0};
+    const std::string load_before = LoadAverage();
     size_t trials = 0;
     std::string csv[3];
     for (int jobs : {1, 2}) {
@@ -110,8 +130,10 @@ void BM_PipelineJobsSpeedup(benchmark::State& state) {
       o.out_dir = dir;
       o.jobs = jobs;
       const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = ProcessCpuSeconds();
       auto r = RunSuite(*suite, *pipeline, o);
       seconds[jobs] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      cpu[jobs] = ProcessCpuSeconds() - c0;
       if (!r) {
         state.SkipWithError(r.error().ToString().c_str());
         return;
@@ -125,10 +147,13 @@ void BM_PipelineJobsSpeedup(benchmark::State& state) {
     state.counters["jobs2_s"] = seconds[2];
     state.counters["trials_per_s_jobs2"] = trials / seconds[2];
     state.counters["speedup"] = seconds[1] / seconds[2];
+    state.counters["jobs1_cpu_s"] = cpu[1];
+    state.counters["jobs2_cpu_s"] = cpu[2];
     state.counters["identical"] = csv[1] == csv[2] ? 1 : 0;
-    std::printf("pipeline on suite '%s': %zu trials, --jobs 1 %.2f s, --jobs 2 %.2f s, speedup %.2fx (target 1.7x), "
-                "results %s\n", suite->name.c_str(), trials, seconds[1], seconds[2], seconds[1] / seconds[2],
-                csv[1] == csv[2] ? "identical" : "DIFFERENT");
+    std::printf("pipeline on suite '%s': %zu trials, --jobs 1 %.2f s (%.2f CPU s), --jobs 2 %.2f s (%.2f CPU s), "
+                "speedup %.2fx (target 1.7x), results %s; load average %s before, %s after\n",
+                suite->name.c_str(), trials, seconds[1], cpu[1], seconds[2], cpu[2], seconds[1] / seconds[2],
+                csv[1] == csv[2] ? "identical" : "DIFFERENT", load_before.c_str(), LoadAverage().c_str());
   }
 }
 BENCHMARK(BM_PipelineJobsSpeedup)->Iterations(1)->Unit(benchmark::kSecond);
