@@ -40,7 +40,13 @@ nlohmann::json DecompositionToJson(const Decomposition& d) {
                      {"pocket_distance_tol", p.pocket_distance_tol},
                      {"pocket_angle_tol_deg", p.pocket_angle_tol_deg},
                      {"concavity_measure", ConcavityMeasureName(p.measure)},
-                     {"cut_criterion", CutCriterionName(p.criterion)}};
+                     {"cut_criterion", CutCriterionName(p.criterion)},
+                     {"cut_family", CutFamilyName(p.family)},
+                     {"lookahead_candidates", p.lookahead_candidates},
+                     {"min_part_share", p.min_part_share},
+                     {"principal_planes", p.principal_planes},
+                     {"concavity_at_endpoints", p.concavity_at_endpoints},
+                     {"bridge_protrusion", p.bridge_protrusion}};
   j["object_volume"] = d.object_volume;
   j["diagonal"] = d.diagonal;
   j["seconds"] = d.seconds;

@@ -64,6 +64,25 @@ TEST(DecomposeCliTest, UBlockWritesThreeClosedComponentsAndTheTree) {
   for (const auto& it : j["iterations"]) EXPECT_GE(it["seconds"].get<double>(), 0.0);
 }
 
+TEST(DecomposeCliTest, RecordsEveryDecompositionParameter) {
+  const std::string mesh = WriteU();
+  const std::string out = TempDir("params");
+  const CliRun r = Graspcheck("decompose " + mesh +
+                              " --lambda 0 --family axes --criterion lookahead --lookahead 5 --concavity shortest-path"
+                              " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream f(out + "/decomposition.json");
+  ASSERT_TRUE(f.good());
+  const auto p = nlohmann::json::parse(f)["parameters"];
+  EXPECT_EQ(p["cut_family"], "axes");
+  EXPECT_EQ(p["cut_criterion"], "lookahead");
+  EXPECT_EQ(p["lookahead_candidates"], 5);
+  EXPECT_EQ(p["concavity_measure"], "shortest-path");
+  EXPECT_DOUBLE_EQ(p["lambda"].get<double>(), 0.0);
+  for (const char* key : {"min_part_share", "principal_planes", "concavity_at_endpoints", "bridge_protrusion"})
+    EXPECT_TRUE(p.contains(key)) << key;
+}
+
 TEST(DecomposeCliTest, EvaluateScoresTheParts) {
   const std::string mesh = WriteU();
   const std::string out = TempDir("out");
