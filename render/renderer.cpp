@@ -1008,18 +1008,22 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       glReadPixels(0, 0, cw * ss, ch * ss, GL_RGBA, GL_UNSIGNED_BYTE, tile_pixels.data());
       const GLenum e = glGetError();
       if (e != GL_NO_ERROR) return MakeError(ErrorCode::kRenderFailed, "GL error " + std::to_string(e) + " while rendering");
-      // GL rows run bottom to top: flip while copying. Un-premultiply translucent pixels.
-      Image tile_img(cw * ss, ch * ss);
+      // GL rows run bottom to top: flip while copying. Un-premultiply translucent pixels. One
+      // tile without supersampling (every snapshot) goes straight into the output image.
+      const bool whole = ss == 1 && cw == W && ch == H;
+      Image tile_img;
+      if (!whole) tile_img = Image(cw * ss, ch * ss);
+      Image& dst = whole ? out : tile_img;
       for (int y = 0; y < ch * ss; ++y)
-        std::memcpy(tile_img.pixel(0, y), &tile_pixels[static_cast<size_t>(ch * ss - 1 - y) * cw * ss * 4],
+        std::memcpy(dst.pixel(0, y), &tile_pixels[static_cast<size_t>(ch * ss - 1 - y) * cw * ss * 4],
                     static_cast<size_t>(cw) * ss * 4);
-      for (size_t i = 0; i < tile_img.rgba.size(); i += 4) {
-        const int a = tile_img.rgba[i + 3];
+      for (size_t i = 0; i < dst.rgba.size(); i += 4) {
+        const int a = dst.rgba[i + 3];
         if (a == 255) continue;
         for (int k = 0; k < 3; ++k)
-          tile_img.rgba[i + k] = a == 0 ? 0 : static_cast<uint8_t>(std::min(255, (tile_img.rgba[i + k] * 255 + a / 2) / a));
+          dst.rgba[i + k] = a == 0 ? 0 : static_cast<uint8_t>(std::min(255, (dst.rgba[i + k] * 255 + a / 2) / a));
       }
-      Blit(ss > 1 ? Downsample(tile_img, ss) : tile_img, tx, ty, &out);
+      if (!whole) Blit(ss > 1 ? Downsample(tile_img, ss) : tile_img, tx, ty, &out);
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -240,7 +240,7 @@ BENCHMARK(BM_SnapshotWritten)->Args({640, 480})->Args({240, 180})->Unit(benchmar
 BENCHMARK(BM_ValidateSnapshot)->ArgNames({"w", "h", "msaa", "shadows", "png"})
     ->Args({400, 300, 4, 1, 0})->Args({400, 300, 4, 1, 1})->Args({400, 300, 4, 1, 2})
     ->Args({400, 300, 4, 0, 0})->Args({400, 300, 1, 1, 0})->Args({400, 300, 1, 0, 0})
-    ->Args({240, 180, 4, 1, 0})->Args({240, 180, 4, 1, 1})->Args({240, 180, 4, 1, 2})->Args({240, 180, 1, 0, 0})
+    ->Args({240, 180, 4, 1, 0})->Args({240, 180, 4, 1, 1})->Args({240, 180, 4, 1, 2})->Args({240, 180, 1, 1, 0})->Args({240, 180, 1, 1, 2})
     ->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_PngEncode)->ArgNames({"level", "sub", "rle", "small"})
     ->Args({1, 1, 0, 0})->Args({1, 1, 1, 0})->Args({1, 0, 1, 0})->Args({3, 1, 0, 0})->Args({6, 0, 0, 0})->Args({9, 0, 0, 0})
