@@ -10,6 +10,8 @@
 
 #include "planner/file_io.h"
 #include "planner/gripper.h"
+#include "render/gl_info.h"
+#include "sim/bullet_version.h"
 #include "validation/report_html.h"
 
 namespace graspcheck {
@@ -339,7 +341,15 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
   nlohmann::json unit_seeds = nlohmann::json::object();
   for (const auto& u : r.units) unit_seeds[u.key] = r.suite.seed ^ HashString64(u.key);
   j["seeds"] = {{"suite", r.suite.seed}, {"bootstrap", r.suite.seed}, {"units", unit_seeds}};
-  j["build"] = {{"graspcheck_version", GRASPCHECK_VERSION}, {"compiler", __VERSION__}, {"cplusplus", __cplusplus}};
+  j["build"] = {{"graspcheck_version", GRASPCHECK_VERSION}, {"compiler", __VERSION__}, {"cplusplus", __cplusplus},
+                {"bullet", BulletVersionString()}};
+  // The renderer that drew the snapshots: Mesa's version is in GL_VERSION.
+  if (auto gl = OffscreenGlInfo()) {
+    j["build"]["gl_version"] = gl->version;
+    j["build"]["gl_renderer"] = gl->renderer;
+  } else {
+    j["build"]["gl_version"] = "unavailable: " + gl.error().message;
+  }
   j["units"] = nlohmann::json::array();
   int trials_counted = 0, held = 0, excluded = 0, failed_units = 0;
   for (const auto& t : r.trials) {

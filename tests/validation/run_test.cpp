@@ -64,6 +64,9 @@ TEST(Run, WritesACompleteFolderAndReportsTheFailingObject) {
   EXPECT_FALSE(summary["verdict"]["best_metric"].get<std::string>().empty());
   EXPECT_TRUE(summary["timing"].contains("trials_per_second"));
   EXPECT_TRUE(summary["timing"]["share"].contains("simulation"));
+  // The engines' versions are recorded for reproduction: Bullet in double precision, Mesa's GL.
+  EXPECT_NE(summary["build"]["bullet"].get<std::string>().find("(double precision)"), std::string::npos);
+  EXPECT_NE(summary["build"]["gl_version"].get<std::string>().find("Mesa"), std::string::npos);
   for (const auto& u : summary["units"])
     if (u["object"] == "bad_mesh") {
       EXPECT_FALSE(u["ok"].get<bool>());
