@@ -208,7 +208,8 @@ void BM_MugTwoThreads(benchmark::State& state) {
 }
 BENCHMARK(BM_MugTwoThreads)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
-// Per-step cost of a pinched box with the object split into N hull pieces (slabs).
+// Per-step cost of a pinched box with the object split into N hull pieces (slabs), with the
+// default compliant contacts and with rigid ones.
 void BM_StepByHulls(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Eigen::Vector3d size(0.04, 0.05, 0.04);
@@ -222,7 +223,9 @@ void BM_StepByHulls(benchmark::State& state) {
                                                   (i & 4) ? 0.5 * size.z() : -0.5 * size.z()));
     box.shape.pieces.push_back(p);
   }
-  auto ctx = MakeSimContext(MakeCalibrationJaw(20, 0.5), box, SimParams{});
+  SimParams params;
+  if (state.range(1) == 0) params.world.contact_stiffness = 0;  // rigid (ERP-corrected) contacts
+  auto ctx = MakeSimContext(MakeCalibrationJaw(20, 0.5), box, params);
   if (!ctx) {
     state.SkipWithError(ctx.error().ToString().c_str());
     return;
@@ -239,7 +242,8 @@ void BM_StepByHulls(benchmark::State& state) {
   }
   state.counters["us_per_step"] = 1e6 * cpu / (steps * state.iterations());
 }
-BENCHMARK(BM_StepByHulls)->Arg(1)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Arguments: hulls, compliant contacts (1 = the default, 0 = rigid).
+BENCHMARK(BM_StepByHulls)->Args({1, 1})->Args({8, 1})->Args({32, 1})->Args({8, 0})->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Two workers through the validate runner: wall-clock speed-up over one (needs 2 free cores).
 void BM_ValidateScaling(benchmark::State& state) {
