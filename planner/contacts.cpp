@@ -14,8 +14,6 @@ using Eigen::Vector3d;
 constexpr double kSamePoint = 1e-9;
 // A touch point within this of a facet lies on it (rounding at centimetre scales is ~1e-17).
 constexpr double kOnFacet = 1e-10;
-// Facets whose normals differ by less than this (rad) are one flat face.
-constexpr double kFlatAngle = 1e-6;
 // Rotation change below which a finger element is taken to translate (prismatic chain).
 constexpr double kPureTranslation = 1e-9;
 
@@ -69,15 +67,15 @@ PadTouch MakePadTouch(const MeshBvh& target, std::vector<Touch> touches, int ele
     if (!dup) unique.push_back(t);
   }
   // A touch on a facet's edge or vertex may have been found on one incident facet only: look
-  // at every target facet through the point and keep the best-facing one.
-  // On an edge or vertex of the target any normal in the cone of its facets' normals is a
-  // valid contact normal; the one a flat pad realises is its own closing direction, when that
-  // lies within the cone (checked as: no farther from the best facet than the facets spread).
+  // at every target facet through the point and keep the one that faces the pad most. Its
+  // normal is the contact normal. The pad's own direction, though inside the cone of the
+  // incident normals, is not used: a mesh edge stands for a surface that turns there, and a
+  // flat pad pressed on it off the tangent (the mug's bottom rim, 27 deg off) is squeezed out
+  // in simulation; the facet normal tells the friction cone what the surface really offers.
   std::vector<Vector3d> normals(unique.size());
-  const Vector3d push = dir_O.norm() > 0 ? Vector3d(dir_O.normalized()) : Vector3d::Zero();
   for (size_t i = 0; i < unique.size(); ++i) {
     auto& u = unique[i];
-    std::vector<int> near, incident;
+    std::vector<int> near;
     QueryBox(target, Aabb{u.p_O - Vector3d::Constant(kOnFacet), u.p_O + Vector3d::Constant(kOnFacet)}, &near);
     for (int tri : near) {
       const auto& f = target.mesh.triangles[tri];
@@ -85,15 +83,9 @@ PadTouch MakePadTouch(const MeshBvh& target, std::vector<Touch> touches, int ele
       const Vector3d& b = target.mesh.vertices[f[1]];
       const Vector3d& c = target.mesh.vertices[f[2]];
       if (PointTriangleDistance(u.p_O, a, b, c) > kOnFacet) continue;
-      incident.push_back(tri);
       if (better(tri, u.triangle)) u.triangle = tri;
     }
     normals[i] = InwardNormal(target, u.triangle);
-    double spread = 0;
-    for (int tri : incident) spread = std::max(spread, std::acos(std::clamp(InwardNormal(target, tri).dot(normals[i]), -1.0, 1.0)));
-    if (spread > kFlatAngle && push.norm() > 0 && std::acos(std::clamp(push.dot(normals[i]), -1.0, 1.0)) <= spread) {
-      normals[i] = push;
-    }
   }
   // The centre's normal: the mean of the distinct point normals (one per facet or edge).
   std::vector<Vector3d> distinct;

@@ -117,8 +117,16 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
   c.q_open = cache.q_open;
   c.q_grasp = cache.q_open;
   const GraspFrame frame = SampleGraspFrame(target_mass, extent, sampling, id);
+  double stopped_short = 0;
   c.X_OG = PlaceOnApproach(model, cache.gripper, cache.q_open, cache.p_GCentre_G, cache.object_O, frame,
-                           std::max(params.approach_clearance, params.collision_margin));
+                           std::max(params.approach_clearance, params.collision_margin), &stopped_short);
+  if (params.max_stop_short >= 0 && stopped_short > params.max_stop_short) {
+    // The sampled frame is where the hand cannot be: it would hit the object before getting there.
+    c.filters.collision = Verdict::kFail;  // contacts stay not evaluated: the hand never got there
+    c.filters.reason = "collision: the open hand stops " + std::to_string(stopped_short * 1000) +
+                       " mm short of the sampled grasp centre (it would hit the object)";
+    return ev;
+  }
 
   // 1. Contacts: close the fingers onto the target.
   const ClosureResult closure = CloseFingers(model, cache.gripper, target_O, c.X_OG, cache.q_open);
@@ -202,6 +210,13 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
 }
 
 }  // namespace
+
+PlanParams SeedFramePlanParams(PlanParams base) {
+  base.position_sigma = 0;
+  base.position_sigma_rel = 0.03;
+  base.max_stop_short = 0.005;
+  return base;
+}
 
 Expected<PlanningProblem> MakePlanningProblem(const Scene& scene, const LoadOptions& load_options) {
   PlanningProblem problem;
@@ -291,6 +306,7 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
   SamplingParams sampling;
   sampling.seed = params.seed;
   sampling.position_sigma = params.position_sigma;
+  sampling.position_sigma_rel = params.position_sigma_rel;
 
   const int n = std::max(0, params.candidates);
   std::vector<Evaluation> evals(n);
@@ -358,6 +374,8 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
       {"rho", quality.rho},
       {"com", {quality.p_OScm_O.x(), quality.p_OScm_O.y(), quality.p_OScm_O.z()}},
       {"position_sigma", params.position_sigma},
+      {"position_sigma_rel", params.position_sigma_rel},
+      {"max_stop_short", params.max_stop_short},
       {"collision_margin", params.collision_margin},
       {"approach_clearance", params.approach_clearance},
       {"ranking_metric", params.ranking_metric},

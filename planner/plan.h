@@ -37,12 +37,23 @@ struct PlanParams {
                                                  // rho <= 0: the problem's rho; COM: the whole object's
   double position_sigma = 0.0;   // m, > 0: Gaussian spread of grasp centres around the COM along the
                                  // principal axes; 0 = auto (uniform over 90% of the target's extent)
+  double position_sigma_rel = 0.0;  // > 0 (with position_sigma 0): Gaussian spread of grasp centres, sigma
+                                    // = this share of the target's extent along each principal axis
+  double max_stop_short = -1.0;  // m, >= 0: the open hand must reach the sampled grasp centre within this
+                                 // (else the candidate fails collision: the frame is not where the hand
+                                 // can be); < 0: the hand stops wherever it first nears the object
   double collision_margin = 0.0; // m, clearance required between gripper and obstacles/table/object
   int threads = 1;               // results are identical for any thread count
   std::string ranking_metric = "epsilon";  // epsilon, epsilon_inf, volume, sigma_min, facet_centrality
   double approach_clearance = 1e-3;  // m, the open hand stops this short of touching the object
   bool compute_volume = false;    // 6-D hull volume (full qhull, ~1-16 ms) for candidates that reach quality
 };
+
+// The seed paper's setting (section 4, frames "semi-randomly around the inertial frames"):
+// grasp centres drawn from a Gaussian around the target's COM, sigma 3 % of the target's
+// extent along each principal axis, and a frame counts only when the open hand reaches it
+// (stops at most 5 mm short of it). Every other field as `base`. docs/paper_outcomes.md.
+PlanParams SeedFramePlanParams(PlanParams base = {});
 
 // What to plan on. Contacts and sampling use the target (the whole object or one
 // decomposition component); collision is always checked against the whole object and scene.

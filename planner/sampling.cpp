@@ -80,9 +80,11 @@ GraspFrame SampleGraspFrame(const MassProperties& mass, const PrincipalExtent& e
     const int j = (axis + k) % 3;
     const double u = UnitDouble(rng());
     double off = 0;
-    if (params.position_sigma > 0) {
+    if (params.position_sigma > 0 || params.position_sigma_rel > 0) {
       std::mt19937_64 g(MixSeed(params.seed ^ 0x5A5A5A5Aull, static_cast<uint64_t>(id) * 4 + k));
-      off = params.position_sigma * Gaussian(&g);
+      const double sigma = params.position_sigma > 0 ? params.position_sigma
+                                                     : params.position_sigma_rel * (extent.max_P[j] - extent.min_P[j]);
+      off = sigma * Gaussian(&g);
     } else {
       off = params.extent_fraction * (extent.min_P[j] + u * (extent.max_P[j] - extent.min_P[j]));
     }

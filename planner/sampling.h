@@ -30,6 +30,8 @@ struct SamplingParams {
   double extent_fraction = 0.9;     // other centres: uniform over this share of the target's extent
   double closing_offset_share = 0.2;  // share of the centre offset kept along the closing line
   double position_sigma = 0;        // m; > 0 replaces the uniform offsets by Gaussian ones of this sigma
+  double position_sigma_rel = 0;    // > 0 (and position_sigma == 0): Gaussian offsets whose sigma along
+                                    // each principal axis is this share of the target's extent there
 };
 
 // A sampled frame in the object frame O.

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/primitives.h"
+#include "planner/quality.h"
 
 namespace graspcheck {
 namespace {
@@ -158,6 +159,51 @@ TEST(ContactsTest, OffCentreObjectStopsEachFingerOnItsOwn) {
   EXPECT_NEAR(r.q_grasp[0], 0.025, kExact);
   EXPECT_NEAR(r.q_grasp[1], 0.005, kExact);
   EXPECT_NEAR(r.opening, 0.03, kExact);
+}
+
+TEST(ContactsTest, PadOnABoxEdgeTakesTheTouchedFacetsNormal) {
+  // A 40 x 40 x 100 mm box turned 30 deg about z: each pad (closing along y) meets a vertical
+  // edge, not a face. The edge's two faces have outward normals at 120 and 30 deg from +x; the
+  // one facing the +y pad most (120 deg, 30 deg off the pad) is the touched facet, and its
+  // normal, not the pad's direction, is the contact normal.
+  const GripperModel model = TwoJawModel();
+  const GripperCollision gc = BuildGripperCollision(model);
+  const double half = 0.02, turn = M_PI / 6;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, Vector3d::UnitZ()).toRotationMatrix();
+  TriangleMesh mesh = MakeBoxMesh(Vector3d(2 * half, 2 * half, 0.1));
+  for (auto& v : mesh.vertices) v = R * v;
+  const MeshBvh box = BuildBvh(mesh);
+  const ClosureResult r = CloseFingers(model, gc, box, Translation(Vector3d(0, 0, -0.06)), Open(model));
+  ASSERT_TRUE(r.all_touched) << r.reason;
+  ASSERT_EQ(r.point_contacts.size(), 2u);
+  const Vector3d corner = R * Vector3d(half, half, 0);                 // the edge the +y pad meets
+  const Vector3d n_face_O(-std::sin(turn), std::cos(turn), 0);         // outward, 120 deg from +x
+  for (const auto& c : r.point_contacts) {
+    const double side = c.finger == 0 ? 1.0 : -1.0;  // finger 0 sits at +y; the box is point-symmetric
+    EXPECT_NEAR((c.p_OC_O - side * corner).norm(), 0.0, kExact);
+    EXPECT_NEAR((c.nhat_C_O + side * n_face_O).norm(), 0.0, kExact);
+    const Vector3d push_O(0, -side, 0);
+    EXPECT_NEAR(std::acos(c.nhat_C_O.dot(push_O)), turn, kExact);
+  }
+  for (const auto& c : r.patch_contacts) {
+    const double side = c.finger == 0 ? 1.0 : -1.0;
+    EXPECT_NEAR((c.nhat_C_O + side * n_face_O).norm(), 0.0, kExact);
+  }
+  // The contacts' line runs 45 deg off these normals: a pinch on the edges holds only when
+  // the friction cone is wider than 45 deg (mu > 1). The pad's direction (15 deg off the
+  // line) would have called it force closure at mu = 0.5, which the simulator refutes.
+  QualityParams q;
+  q.model = ContactModel::kSoftFinger;
+  q.rho = 0.06;
+  q.compute_volume = false;
+  q.mu = 0.5;
+  auto slippery = EvaluateGraspQuality(r.point_contacts, q, &box.mesh);
+  ASSERT_TRUE(slippery.ok()) << slippery.error().ToString();
+  EXPECT_FALSE(slippery->force_closure);
+  q.mu = 1.2;  // cone half-angle 50 deg; the 8-edge pyramid's narrowest is atan(1.2 cos 22.5) = 48 deg
+  auto grippy = EvaluateGraspQuality(r.point_contacts, q, &box.mesh);
+  ASSERT_TRUE(grippy.ok()) << grippy.error().ToString();
+  EXPECT_TRUE(grippy->force_closure);
 }
 
 TEST(ContactsTest, RevoluteFingerTouchAngleHasClosedForm) {

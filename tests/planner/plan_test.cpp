@@ -13,6 +13,7 @@
 #include "planner/contacts.h"
 #include "planner/grasp_io.h"
 #include "planner/mesh_io.h"
+#include "planner/plan_loop.h"
 #include "planner/primitives.h"
 #include "planner/scene_io.h"
 
@@ -153,7 +154,19 @@ TEST(PlanTest, Fig1SceneGraspsAvoidEveryCylinder) {
   ASSERT_TRUE(scene.ok()) << scene.error().ToString();
   auto p = MakePlanningProblem(*scene, LoadOptions{});
   ASSERT_TRUE(p.ok()) << p.error().ToString();
-  const PlanResult r = PlanWhole(*p, 500);
+  // As in the seed: frames around the inertial frames, and the decomposition loop. (Whole-object
+  // sampling over the bottle's extent found "neck" grasps only as knife-edge pinches on the
+  // shoulder's ring edges, which the simulator squeezes out; see contacts.cpp.)
+  PlanParams params = SeedFramePlanParams();
+  params.candidates = 300;
+  auto loop = PlanWithDecomposition(*p, params, PlanLoopParams{});
+  ASSERT_TRUE(loop.ok()) << loop.error().ToString();
+  PlanResult r;
+  r.candidates = loop->ranked;
+  for (const auto& step : loop->results) {
+    r.counts.feasible += step.counts.feasible;
+    r.counts.collision_failed += step.counts.collision_failed;
+  }
   ASSERT_GT(r.counts.feasible, 0);
   EXPECT_GT(r.counts.collision_failed, 0);
   const GripperCollision gc = BuildGripperCollision(*p->gripper);

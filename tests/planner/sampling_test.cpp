@@ -35,6 +35,31 @@ TEST(SamplingTest, UnitDoubleIsInHalfOpenRange) {
   EXPECT_NE(MixSeed(1, 0), MixSeed(2, 0));
 }
 
+TEST(SamplingTest, RelativeSpreadFollowsTheTargetsExtent) {
+  // position_sigma_rel: the Gaussian's sigma is a share of the extent along each principal axis,
+  // so a target twice as large (same frame) gets offsets exactly twice as large.
+  MassProperties mass;
+  mass.volume = 1e-3;
+  PrincipalExtent small, large;
+  small.min_P = Vector3d(-0.01, -0.02, -0.03);
+  small.max_P = Vector3d(0.01, 0.02, 0.03);
+  large.min_P = 2 * small.min_P;
+  large.max_P = 2 * small.max_P;
+  SamplingParams p;
+  p.seed = 3;
+  p.position_sigma_rel = 0.05;
+  double largest = 0;
+  for (int id = 0; id < 200; ++id) {
+    const GraspFrame a = SampleGraspFrame(mass, small, p, id), b = SampleGraspFrame(mass, large, p, id);
+    EXPECT_TRUE(SameBits(2 * a.p_OCentre_O, b.p_OCentre_O)) << id;
+    largest = std::max(largest, a.p_OCentre_O.cwiseAbs().cwiseQuotient(small.max_P).maxCoeff());
+  }
+  // 200 x 2 Gaussian draws at sigma = 5 % of the extent (10 % of the half extent): none beyond
+  // 6 sigma (60 % of the half extent), and they do spread (some beyond 1 sigma).
+  EXPECT_LT(largest, 0.6);
+  EXPECT_GT(largest, 0.1);
+}
+
 TEST(SamplingTest, FramesFollowThePrincipalAxes) {
   const MassProperties mass = RotatedFrame();
   PrincipalExtent ext;

@@ -47,7 +47,7 @@ int RunPlan(const std::vector<std::string>& argv) {
   }
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (auto u = args.Unknown({"gripper", "candidates", "seed", "mu", "edges", "contact-model", "units", "scale", "threads",
-                             "out", "help", "decompose", "strategy", "order", "lambda-rel", "max-parts"});
+                             "out", "help", "decompose", "position-sigma", "position-sigma-rel", "max-stop-short", "sampling", "compare-orders", "strategy", "order", "lambda-rel", "max-parts"});
       !u.empty()) {
     return Fail(kExitUsage, u + "\n" + kUsage);
   }
@@ -62,6 +62,17 @@ int RunPlan(const std::vector<std::string>& argv) {
   params.quality.mu = args.GetDouble("mu", 0.0);
   params.quality.edges = static_cast<int>(args.GetInt("edges", params.quality.edges));
   params.threads = static_cast<int>(args.GetInt("threads", 1));
+  if (args.Has("sampling")) {
+    const std::string mode = args.Get("sampling");
+    if (mode == "seed") {
+      params = SeedFramePlanParams(params);
+    } else if (mode != "extent") {
+      return Fail(kExitUsage, "--sampling must be extent or seed, not '" + mode + "'");
+    }
+  }
+  params.position_sigma = args.GetDouble("position-sigma", params.position_sigma);
+  params.position_sigma_rel = args.GetDouble("position-sigma-rel", params.position_sigma_rel);
+  params.max_stop_short = args.GetDouble("max-stop-short", params.max_stop_short);
   const double scale_flag = args.GetDouble("scale", 1.0);
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (params.candidates <= 0) return Fail(kExitUsage, "--candidates must be positive");
@@ -70,6 +81,9 @@ int RunPlan(const std::vector<std::string>& argv) {
   if (args.Has("mu") && !(std::isfinite(params.quality.mu) && params.quality.mu > 0)) return Fail(kExitUsage, "--mu must be positive");
   if (params.quality.edges < 3) return Fail(kExitUsage, "--edges must be at least 3");
   if (params.threads < 1) return Fail(kExitUsage, "--threads must be at least 1");
+  if (!(std::isfinite(params.position_sigma) && params.position_sigma >= 0)) return Fail(kExitUsage, "--position-sigma must be >= 0 (m)");
+  if (!(std::isfinite(params.position_sigma_rel) && params.position_sigma_rel >= 0)) return Fail(kExitUsage, "--position-sigma-rel must be >= 0");
+  if (!std::isfinite(params.max_stop_short)) return Fail(kExitUsage, "--max-stop-short must be finite (m; < 0 disables)");
   if (!(std::isfinite(scale_flag) && scale_flag > 0)) return Fail(kExitUsage, "--scale must be positive");
   if (args.Has("contact-model")) {
     auto model = ParseContactModel(args.Get("contact-model"));
