@@ -24,6 +24,10 @@ using Eigen::Vector3d;
 // touch itself they meet the surface by construction, 0.2 mm back they must be clear.
 constexpr double kPrismaticBackoff = 2e-4;  // m
 constexpr double kRevoluteBackoff = 4e-3;   // rad (0.2 mm at a 5 cm finger)
+// A closing squeezes the object (it fits between the fingers) when every contact's inward
+// normal is within this of the line to the other fingers' contacts: the pads push into the
+// surface more than along it. (A 200 mm ball pinched at its rim by an 80 mm hand: 66 deg.)
+constexpr double kSqueezeAngle = 0.7853981633974483;  // rad, 45 deg
 
 // Everything PlanGrasps needs besides the problem's plain data, in the object frame O.
 struct CollisionCache {
@@ -342,10 +346,31 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
     if (f.feasible()) counts.feasible++;
     result.candidates.push_back(std::move(ev.candidate));
   }
-  // Too small: no feasible grasp, and the target is wider than the hand opens along every
-  // principal axis (pinching the very rim of a big ball may still touch, but never holds).
+  // Too small: no feasible grasp, the target is wider than the hand opens along every principal
+  // axis, and no closing squeezed it: pinching the rim of a big ball touches it only where its
+  // surface turns away (normals steeper than kSqueezeAngle from the line to the opposite
+  // fingers), while a bottle whose neck fits is squeezed somewhere even when nothing holds.
+  bool squeezed = false;
+  for (const auto& c : result.candidates) {
+    if (c.filters.contacts != Verdict::kPass || squeezed) continue;
+    bool all = !c.contacts.empty();
+    for (const auto& k : c.contacts) {
+      Vector3d others = Vector3d::Zero();
+      int count = 0;
+      for (const auto& o : c.contacts) {
+        if (o.finger == k.finger) continue;
+        others += o.p_OC_O;
+        ++count;
+      }
+      if (count == 0) { all = false; break; }
+      const Vector3d to_others = others / count - k.p_OC_O;
+      all = all && to_others.norm() > 0 && k.nhat_C_O.dot(to_others.normalized()) >= std::cos(kSqueezeAngle);
+    }
+    squeezed = all;
+  }
   const double narrowest = (extent.max_P - extent.min_P).minCoeff();
-  result.gripper_too_small = n > 0 && counts.feasible == 0 && narrowest > problem.gripper->profile.max_opening;
+  result.gripper_too_small =
+      n > 0 && counts.feasible == 0 && narrowest > problem.gripper->profile.max_opening && !squeezed;
   (void)contact_misses;
   if (!cache.arm) result.notes.push_back("reachability skipped: the scene gives no arm");
   if (result.gripper_too_small) {

@@ -93,8 +93,9 @@ struct PlanResult {
   double seconds = 0;
   nlohmann::json params;   // every parameter, resolved (including defaults)
   int component = -1;
-  // True when no grasp is feasible and the target is wider than the full opening along every
-  // principal axis: the gripper is too small for this object (or target), not a crash.
+  // True when no grasp is feasible, the target is wider than the full opening along every
+  // principal axis and no closing squeezed it (every touch grazed a surface turning away, as
+  // at the rim of a big ball): the gripper is too small for this object (or target), not a crash.
   bool gripper_too_small = false;
   std::vector<std::string> notes;  // e.g. "reachability skipped: no arm in the scene"
 };

@@ -115,7 +115,7 @@ TEST(PlanTest, ThreeContactGripperOnTableOneObjects) {
     const PlanResult r = PlanWhole(p, 400);
     EXPECT_GT(r.counts.feasible, 0) << object;
     const GraspCandidate* best = Best(r);
-    if (best) EXPECT_GE(best->contacts.size(), 2u) << object;
+    if (best) { EXPECT_GE(best->contacts.size(), 2u) << object; }
   }
 }
 
