@@ -6,13 +6,16 @@
 #include "planner/plan_loop.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 
 #include <gtest/gtest.h>
 
 #include "planner/collision.h"
 #include "planner/contacts.h"
+#include "planner/file_io.h"
 #include "planner/scene_io.h"
+#include "tests/cli_run.h"
 
 namespace graspcheck {
 namespace {
@@ -210,6 +213,38 @@ TEST(PlanLoopTest, ExhaustiveRanksEverythingAndIsDeterministic) {
     }
   }
   EXPECT_GT(a->steps.size(), 2u);
+}
+
+// From the command line: the scene's planning block gives the seed's setting and the loop, and
+// --compare-orders runs the loop once per ordering and records each.
+TEST(PlanLoopCliTest, SceneSettingsAndCompareOrders) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "graspcheck_plan_loop_cli";
+  std::filesystem::remove_all(out);
+  const std::string scene = Asset("scenes/paper_bottle.scene.json");
+  const auto plan = testing::RunGraspcheck("plan " + scene + " --candidates 150 --out " + (out / "plan").string());
+  ASSERT_EQ(plan.code, 0) << plan.out;
+  auto text = ReadFile((out / "plan" / "grasps.json").string());
+  ASSERT_TRUE(text.ok());
+  const auto doc = nlohmann::json::parse(*text);
+  ASSERT_TRUE(doc.contains("decomposition_loop"));
+  const auto& steps = doc["decomposition_loop"]["steps"];
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps[0]["feasible"].get<int>(), 0);
+  EXPECT_GT(steps.back()["feasible"].get<int>(), 0);
+  EXPECT_EQ(doc["params"]["max_stop_short"].get<double>(), 0.005);
+
+  const auto cmp = testing::RunGraspcheck("plan " + scene + " --compare-orders --candidates 60 --out " + (out / "cmp").string());
+  ASSERT_EQ(cmp.code, 0) << cmp.out;
+  EXPECT_NE(cmp.out.find("summary"), std::string::npos) << cmp.out;
+  auto rows_text = ReadFile((out / "cmp" / "compare_orders.json").string());
+  ASSERT_TRUE(rows_text.ok());
+  const auto rows = nlohmann::json::parse(*rows_text)["rows"];
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r["whole_feasible"].get<int>(), 0);
+    EXPECT_GE(r["components_planned"].get<int>(), 1);
+  }
+  EXPECT_EQ(testing::RunGraspcheck("plan " + scene + " --compare-orders --seeds 0 --out " + out.string()).code, 2);
 }
 
 TEST(PlanLoopTest, NamesParse) {
