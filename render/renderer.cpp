@@ -61,6 +61,7 @@ uniform vec3 u_ambient_ground;
 uniform vec3 u_eye_W;
 uniform vec4 u_fade_to;
 uniform float u_key_scale;    // 1; 0 draws the surface as the key light's shadow sees it
+uniform vec4 u_flat;          // a > 0: every vertex is exactly this colour (the backdrop's shadow)
 out vec4 v_front;
 out vec4 v_back;
 vec4 Shade(vec3 pos, vec3 n, float alpha) {
@@ -81,6 +82,9 @@ vec4 Shade(vec3 pos, vec3 n, float alpha) {
 void main() {
   vec4 p = u_model * vec4(a_pos, 1.0);
   gl_Position = u_view_proj * p;
+  // A uniform switch in the vertex stage costs nothing per fragment, and one program for the
+  // whole snapshot means llvmpipe JIT-compiles one vertex, fragment and setup variant, not two.
+  if (u_flat.a > 0.0) { v_front = u_flat; v_back = u_flat; return; }
 #if GROUND
   float r = length(p.xy - u_ground_center) / u_ground_radius;
   v_front = Shade(p.xyz, vec3(0.0, 0.0, 1.0), u_rgba.a * (1.0 - smoothstep(0.55, 1.0, r)));
@@ -550,11 +554,8 @@ struct Renderer::Impl {
     OSMesaPixelStore(OSMESA_Y_UP, 1);
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
-    // The cheapest variant, to fail early if GLSL does not build; the others compile on first use.
-    if (auto p = UseVariant(kVariantUnlit); !p) return p.error();
-    auto sp = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
-    if (!sp) return sp.error();
-    shadow_program = *sp;
+    // No program is compiled here: each one is built on first use, so a process that only draws
+    // snapshots never pays for the figure path's programs (GLSL compile and link, per process).
     // Ground: one quad, scaled and placed per frame through the model matrix (unit square).
     const float quad[] = {-1, -1, 0, 0, 0, 1, 1, -1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1,
                           -1, -1, 0, 0, 0, 1, 1, 1, 0, 0, 0, 1, -1, 1, 0, 0, 0, 1};
@@ -811,6 +812,11 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   glDepthFunc(GL_LESS);
   if (shadows) {
     if (auto s = I.EnsureShadowMap(std::clamp(options.shadow_map_size, 64, 8192)); !s) return s.error();
+    if (!I.shadow_program) {
+      auto sp = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
+      if (!sp) return sp.error();
+      I.shadow_program = *sp;
+    }
     light_vp = OrthoLightMatrix(light_dirs_W[0], sphere);
     glBindFramebuffer(GL_FRAMEBUFFER, I.shadow_fbo);
     glViewport(0, 0, I.shadow_size, I.shadow_size);
@@ -877,6 +883,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     else glUniform4f(I.U("u_fade_to"), bg[0], bg[1], bg[2], 1);
     I.SetMatrix4("u_view_proj", view_proj);
     glUniform1f(I.U("u_key_scale"), 1.0f);
+    glUniform4f(I.U("u_flat"), 0, 0, 0, 0);
   };
   auto use_variant = [&](int bits) -> Status {
     auto prog = I.UseVariant(bits);
@@ -954,12 +961,12 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       }
       glDisable(GL_CULL_FACE);
       if (backdrop && projected_shadows) {
-        // Flattened casters in the backdrop's shadow colour (flat: the backdrop has no shading).
-        Material sm;
-        sm.unlit = true;
-        sm.rgba << backdrop_shadow, 1.0;
-        if (auto st = use_material(sm, false); !st) return st.error();
+        // Flattened casters in the backdrop's shadow colour (flat: the backdrop has no shading),
+        // drawn with the items' own program (u_flat) so no second program is JIT-compiled.
+        if (auto st = use_variant(frame_bits); !st) return st.error();
+        glUniform4f(I.U("u_flat"), backdrop_shadow.x(), backdrop_shadow.y(), backdrop_shadow.z(), 1.0f);
         draw_flattened_casters();
+        glUniform4f(I.U("u_flat"), 0, 0, 0, 0);
       }
       // The ground after the opaque items, so the depth test skips the pixels they cover.
       if (scene.ground.enabled && !backdrop) {
