@@ -646,10 +646,10 @@ struct Renderer::Impl {
     fb.width = w; fb.height = h; fb.samples = samples;
     glGenRenderbuffers(1, &fb.msaa_color);
     glBindRenderbuffer(GL_RENDERBUFFER, fb.msaa_color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_RGBA8, w, h);
     glGenRenderbuffers(1, &fb.msaa_depth);
     glBindRenderbuffer(GL_RENDERBUFFER, fb.msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples > 1 ? samples : 0, GL_DEPTH_COMPONENT24, w, h);
     glGenFramebuffers(1, &fb.msaa_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, fb.msaa_fbo);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb.msaa_color);
@@ -1007,10 +1007,16 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       glDisable(GL_CULL_FACE);
       glDepthMask(GL_TRUE);
       // Resolve MSAA and read back.
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.msaa_fbo);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, I.fb.resolve_fbo);
-      glBlitFramebuffer(0, 0, cw * ss, ch * ss, 0, 0, cw * ss, ch * ss, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.resolve_fbo);
+      // A single-sampled target is read as it is: the blit costs llvmpipe a JIT-compiled
+      // shader variant per process, and a copy per picture.
+      if (samples > 1) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.msaa_fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, I.fb.resolve_fbo);
+        glBlitFramebuffer(0, 0, cw * ss, ch * ss, 0, 0, cw * ss, ch * ss, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.resolve_fbo);
+      } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.msaa_fbo);
+      }
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
       glReadPixels(0, 0, cw * ss, ch * ss, GL_RGBA, GL_UNSIGNED_BYTE, tile_pixels.data());
       const GLenum e = glGetError();
