@@ -7,6 +7,11 @@
 #include <cmath>
 #include <time.h>
 
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+
 namespace graspcheck {
 namespace {
 
@@ -42,7 +47,107 @@ Eigen::Vector3d RotationVector(const Eigen::Matrix3d& R) {
   return aa.axis() * aa.angle();
 }
 
+
+// Hull-hull narrowphase with an exact separation pre-test. With SAT on, Bullet runs the full
+// separating-axis search (every face normal and edge pair) for every hull pair whose AABBs
+// overlap, touching or not; most of the mug's 16 hulls only overlap a pad's AABB. This skips a
+// pair only when a candidate axis (the last one that worked, else GJK's) is verified on the
+// hulls' vertices to separate them by more than kSeparationGap: SAT would then find a separating
+// axis too and add no point, so the skip does exactly what Bullet does (refresh the manifold).
+constexpr double kSeparationGap = 1e-6;  // m, far above rounding of the projections (~1e-16 m)
+
+class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
+ public:
+  using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
+
+  void processCollision(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    btManifoldArray own;
+    getAllContactManifolds(own);
+    // Only for a pair whose own manifold exists (a new one is created by the base, in order).
+    if (own.size() == 1 && Separated(a, b)) {
+      out->setPersistentManifold(own[0]);
+      out->refreshContactPoints();
+      return;
+    }
+    btConvexConvexAlgorithm::processCollision(a, b, info, out);
+  }
+
+ private:
+  btVector3 axis_W_{0, 0, 0};  // last verified separating axis (world), zero if none
+
+  static void Interval(const btConvexPolyhedron& p, const btTransform& X_WS, const btVector3& n_W, double* lo,
+                       double* hi) {
+    const btVector3 n_S = X_WS.getBasis().transpose() * n_W;
+    const double offset = n_W.dot(X_WS.getOrigin());
+    double mn = 1e300, mx = -1e300;
+    for (int i = 0; i < p.m_vertices.size(); ++i) {
+      const double d = p.m_vertices[i].dot(n_S);
+      mn = std::min(mn, d);
+      mx = std::max(mx, d);
+    }
+    *lo = mn + offset;
+    *hi = mx + offset;
+  }
+
+  static bool Separates(const btConvexPolyhedron& pa, const btTransform& Xa, const btConvexPolyhedron& pb,
+                        const btTransform& Xb, const btVector3& n_W) {
+    const double len = n_W.length();
+    if (!(len > 1e-12)) return false;
+    const btVector3 n = n_W / len;
+    double a0, a1, b0, b1;
+    Interval(pa, Xa, n, &a0, &a1);
+    Interval(pb, Xb, n, &b0, &b1);
+    return a1 + kSeparationGap < b0 || b1 + kSeparationGap < a0;
+  }
+
+  bool Separated(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b) {
+    const auto* sa = static_cast<const btPolyhedralConvexShape*>(a->getCollisionShape());
+    const auto* sb = static_cast<const btPolyhedralConvexShape*>(b->getCollisionShape());
+    const btConvexPolyhedron* pa = sa->getConvexPolyhedron();
+    const btConvexPolyhedron* pb = sb->getConvexPolyhedron();
+    if (!pa || !pb) return false;
+    const btTransform& Xa = a->getWorldTransform();
+    const btTransform& Xb = b->getWorldTransform();
+    if (Separates(*pa, Xa, *pb, Xb, axis_W_)) return true;
+    struct NoResult : btDiscreteCollisionDetectorInterface::Result {
+      void setShapeIdentifiersA(int, int) override {}
+      void setShapeIdentifiersB(int, int) override {}
+      void addContactPoint(const btVector3&, const btVector3&, btScalar) override {}
+    } none;
+    btVoronoiSimplexSolver simplex;
+    btGjkPairDetector gjk(sa, sb, sa->getShapeType(), sb->getShapeType(), 0, 0, &simplex, nullptr);
+    btGjkPairDetector::ClosestPointInput in;
+    in.m_transformA = Xa;
+    in.m_transformB = Xb;
+    in.m_maximumDistanceSquared = BT_LARGE_FLOAT;
+    gjk.getClosestPoints(in, none, nullptr);
+    const btVector3 v = gjk.getCachedSeparatingAxis();
+    if (Separates(*pa, Xa, *pb, Xb, v)) {
+      axis_W_ = v;
+      return true;
+    }
+    axis_W_.setZero();
+    return false;
+  }
+};
+
+struct PretestedHullCreateFunc : btCollisionAlgorithmCreateFunc {
+  const btConvexConvexAlgorithm::CreateFunc* base = nullptr;  // Bullet's, for its settings
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* a,
+                                                 const btCollisionObjectWrapper* b) override {
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(PretestedHullAlgorithm));
+    return new (mem) PretestedHullAlgorithm(ci.m_manifold, ci, a, b, base->m_pdSolver, base->m_numPerturbationIterations,
+                                            base->m_minimumPointsPerturbationThreshold);
+  }
+};
+
 }  // namespace
+
+struct HullAlgorithmRegistration {
+  PretestedHullCreateFunc func;
+};
 
 BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   const WorldParams& wp = ctx.params.world;
@@ -51,8 +156,14 @@ BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   btDefaultCollisionConstructionInfo pools;
   pools.m_defaultMaxPersistentManifoldPoolSize = kManifoldPool;
   pools.m_defaultMaxCollisionAlgorithmPoolSize = kAlgorithmPool;
+  pools.m_customCollisionAlgorithmMaxElementSize = sizeof(PretestedHullAlgorithm);  // pool slots fit it
   config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  hull_algorithm_ = std::make_unique<HullAlgorithmRegistration>();
+  hull_algorithm_->func.base = static_cast<btConvexConvexAlgorithm::CreateFunc*>(
+      config_->getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
+  dispatcher_->registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                           &hull_algorithm_->func);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),

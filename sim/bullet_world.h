@@ -93,6 +93,8 @@ struct ContactSummary {
   double min_distance = 0;             // m, most negative = deepest penetration (0 if none)
 };
 
+struct HullAlgorithmRegistration;  // bullet_world.cpp: the hull-hull narrowphase with a separation pre-test
+
 class BulletWorld {
  public:
   explicit BulletWorld(const SimContext& context);
@@ -138,6 +140,7 @@ class BulletWorld {
 
  private:
   const SimContext& ctx_;
+  std::unique_ptr<HullAlgorithmRegistration> hull_algorithm_;  // outlives the dispatcher's algorithms
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
