@@ -31,7 +31,9 @@ namespace graspcheck {
 struct SnapshotParams {
   int width = 240;               // one contact-sheet cell (SheetParams::cell_width); 400x300 costs ~2x more
   int height = 180;
-  int msaa_samples = 4;
+  // 1: no anti-aliasing. At 240x180 on llvmpipe 4x MSAA triples the render (1.2 vs 0.4 ms) and its
+  // resolve blit JIT-compiles a shader per process; edges step by one pixel, colours are exact.
+  int msaa_samples = 1;
   bool shadows = true;
   int shadow_map_size = 512;      // texels per side of the key light's shadow map (1024: ~5 ms more at 640x480, alike to the eye)
   std::string view = "iso";      // named view for the per-object camera
