@@ -11,6 +11,7 @@
 #include "planner/grasp_io.h"
 #include "planner/plan.h"
 #include "planner/plan_loop.h"
+#include "planner/quality.h"
 #include "planner/scene_io.h"
 #include "render/contact_sheet.h"
 #include "render/figures.h"
@@ -268,6 +269,20 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
   auto state = std::make_shared<UnitState>();
   state->problem = std::move(*problem);
   state->candidates = ChooseCandidates(loop_result->ranked, suite.grasps_per_object);
+  // The planner skips the 6-D hull volume while it screens candidates (a full hull each);
+  // the grasps that are simulated get it here, with the planner's own mu, rho and COM, so
+  // that the volume metric is measured rather than a column of zeros.
+  {
+    QualityParams with_volume = params.quality;
+    if (!(with_volume.mu > 0)) with_volume.mu = state->problem.gripper->profile.friction;
+    if (!(with_volume.rho > 0)) with_volume.rho = state->problem.rho;
+    with_volume.p_OScm_O = state->problem.object_mass.p_OScm_O;
+    with_volume.compute_volume = true;
+    for (GraspCandidate& c : state->candidates) {
+      if (c.contacts.empty() || c.quality.volume > 0) continue;
+      if (auto q = EvaluateGraspQuality(c.contacts, with_volume)) c.quality.volume = q->volume;
+    }
+  }
   const std::optional<Decomposition>& decomposition = loop_result->decomposition;
   if (decomposition && suite.figures)
     for (int leaf : decomposition->leaves) {
