@@ -371,6 +371,18 @@ void HoldFingers(BulletWorld& w, const SimContext& ctx) {
     w.SetFingerSpeed(static_cast<int>(f), ctx.params.close.slow_close_speed);
 }
 
+// A disturbance protocol's record before it runs: its name, parameters, the contact-count
+// sampling period rounded to whole steps, and `held` until a branch says otherwise.
+ProtocolResult BeginDisturbance(const SimContext& ctx, const char* name, nlohmann::json params) {
+  const double dt = ctx.params.world.time_step;
+  ProtocolResult r;
+  r.protocol = name;
+  r.params = std::move(params);
+  r.sample_period = std::max(1L, std::lround(ctx.params.outcome.sample_period / dt)) * dt;
+  r.outcome = Outcome::kHeld;
+  return r;
+}
+
 PhaseOptions VerdictOptions(const SimContext& ctx, double duration, bool early, double min_time) {
   PhaseOptions o;
   o.duration = duration;
@@ -383,12 +395,7 @@ PhaseOptions VerdictOptions(const SimContext& ctx, double duration, bool early, 
 
 ProtocolResult RunGravity6(const SimContext& ctx, const Settled& s, std::vector<SimState>* states) {
   const Gravity6Params& gp = ctx.params.gravity6;
-  ProtocolResult r;
-  r.protocol = "gravity6";
-  r.params = gp.ToJson();
-  r.sample_period = std::max(1L, std::lround(ctx.params.outcome.sample_period / ctx.params.world.time_step)) *
-                    ctx.params.world.time_step;
-  r.outcome = Outcome::kHeld;
+  ProtocolResult r = BeginDisturbance(ctx, "gravity6", gp.ToJson());
   const char* names[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
   std::unique_ptr<SimState> shown;
   for (int d = 0; d < 6; ++d) {
@@ -416,12 +423,7 @@ ProtocolResult RunGravity6(const SimContext& ctx, const Settled& s, std::vector<
 
 ProtocolResult RunShake(const SimContext& ctx, const Settled& s, std::vector<SimState>* states) {
   const ShakeParams& sp = ctx.params.shake;
-  ProtocolResult r;
-  r.protocol = "shake";
-  r.params = sp.ToJson();
-  r.sample_period = std::max(1L, std::lround(ctx.params.outcome.sample_period / ctx.params.world.time_step)) *
-                    ctx.params.world.time_step;
-  r.outcome = Outcome::kHeld;
+  ProtocolResult r = BeginDisturbance(ctx, "shake", sp.ToJson());
   BulletWorld w(ctx);
   w.Restore(s.state);
   w.SetObjectGravity(Eigen::Vector3d(0, 0, -sp.gravity));
@@ -446,12 +448,7 @@ ProtocolResult RunShake(const SimContext& ctx, const Settled& s, std::vector<Sim
 
 ProtocolResult RunLift(const SimContext& ctx, const Settled& s, std::vector<SimState>* states) {
   const LiftParams& lp = ctx.params.lift;
-  ProtocolResult r;
-  r.protocol = "lift";
-  r.params = lp.ToJson();
-  r.sample_period = std::max(1L, std::lround(ctx.params.outcome.sample_period / ctx.params.world.time_step)) *
-                    ctx.params.world.time_step;
-  r.outcome = Outcome::kHeld;
+  ProtocolResult r = BeginDisturbance(ctx, "lift", lp.ToJson());
   BulletWorld w(ctx);
   w.Restore(s.state);
   w.SetObjectGravity(Eigen::Vector3d(0, 0, -lp.gravity));
@@ -511,14 +508,9 @@ namespace {
 ProtocolResult RunWrench(const SimContext& ctx, const Settled& s, double* empirical_epsilon,
                          std::vector<SimState>* states) {
   const WrenchParams& wp = ctx.params.wrench;
-  ProtocolResult r;
-  r.protocol = "wrench";
   const double rho = wp.rho > 0 ? wp.rho : ctx.object.rho;
-  r.params = wp.ToJson();
+  ProtocolResult r = BeginDisturbance(ctx, "wrench", wp.ToJson());
   r.params["rho_used"] = rho;
-  r.sample_period = std::max(1L, std::lround(ctx.params.outcome.sample_period / ctx.params.world.time_step)) *
-                    ctx.params.world.time_step;
-  r.outcome = Outcome::kHeld;
   if (!(rho > 0)) {
     r.outcome = Outcome::kNotRun;
     r.detail = "no torque scale rho (object rho and wrench.rho both unset)";
