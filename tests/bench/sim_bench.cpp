@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <map>
 #include <thread>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -93,10 +92,26 @@ const MugSetup& Mug() {
   return m;
 }
 
-// Trials/s for close + gravity6 + shake, with the floor and overhead as counters. The floor is
-// measured in situ: the CPU time inside Bullet's stepSimulation during these very trials (the
-// same worlds and steps); the overhead is everything else (world builds, restores, contact
-// queries, verdicts, records).
+// Cost of one CLOCK_THREAD_CPUTIME_ID read (a system call here, ~1.6 us on this VM): the time
+// between two back-to-back reads, the median of many.
+double ThreadClockCost() {
+  std::vector<double> d;
+  for (int k = 0; k < 2001; ++k) {
+    const double a = ThreadCpu(), b = ThreadCpu();
+    d.push_back(b - a);
+  }
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
+// Trials/s for close + gravity6 + shake, with the floor and overhead as counters.
+// Two passes over the same trials. The timed pass has no per-step clock: it is what a run
+// costs. The floor pass reads the thread clock around every stepSimulation call (the same
+// worlds and steps, so the same work inside Bullet) and subtracts one clock read per step
+// (each interval holds about one read's latency). Two clock reads per step are ~3 % of a
+// step, so timing the trials and the floor in one pass had charged the clock to the harness.
+// The overhead is everything outside stepSimulation: world builds, restores, contact queries,
+// verdicts, records.
 // Argument: the piece cap (0 = the default CollisionShapeParams); the grasps are the same.
 void BM_MugStandardTrial(benchmark::State& state) {
   const MugSetup& m = Mug();
@@ -120,7 +135,6 @@ void BM_MugStandardTrial(benchmark::State& state) {
     state.SkipWithError(ctx.error().ToString().c_str());
     return;
   }
-  SetSteppingTimer(**ctx, true);
   double harness = 0;
   long trials = 0, steps = 0, held_all = 0;
   std::map<std::string, long> protocol_steps;
@@ -137,19 +151,25 @@ void BM_MugStandardTrial(benchmark::State& state) {
       protocol_steps[p.protocol] += p.steps;
     }
   }
-  const SteppingTime floor = GetSteppingTime(**ctx);
+  // Floor pass: the same trials in the same order.
+  SetSteppingTimer(**ctx, true);
+  for (long k = 0; k < trials; ++k) benchmark::DoNotOptimize(RunTrial(**ctx, m.grasps[k % m.grasps.size()], StandardProtocols()));
+  const SteppingTime stepping = GetSteppingTime(**ctx);
   SetSteppingTimer(**ctx, false);
+  const double clock_cost = ThreadClockCost();
+  const double floor = stepping.cpu_seconds - clock_cost * static_cast<double>(stepping.steps);
   state.counters["trials_per_s"] = trials / harness;
   state.counters["steps_per_trial"] = double(steps) / trials;
   state.counters["us_per_step"] = 1e6 * harness / steps;
-  state.counters["floor_trials_per_s"] = trials / floor.cpu_seconds;
-  state.counters["overhead_pct"] = 100.0 * (harness / floor.cpu_seconds - 1.0);
+  state.counters["floor_trials_per_s"] = trials / floor;
+  state.counters["overhead_pct"] = 100.0 * (harness / floor - 1.0);
   state.counters["pieces"] = object.shape.pieces.size();
   state.counters["held_all"] = double(held_all) / trials;
   std::printf("mug close+gravity6+shake: %.1f trials/s (%.0f steps/trial, %.0f us/step); bare Bullet floor "
-              "%.1f trials/s (%.0f us/step inside stepSimulation); harness overhead %+.1f %% (%ld trials, %zu grasps)\n",
-              trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor.cpu_seconds,
-              1e6 * floor.cpu_seconds / std::max(1L, floor.steps), 100.0 * (harness / floor.cpu_seconds - 1.0), trials,
+              "%.1f trials/s (%.0f us/step inside stepSimulation, less %.2f us per clock read); harness overhead "
+              "%+.1f %% (%ld trials, %zu grasps)\n",
+              trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor,
+              1e6 * floor / std::max(1L, stepping.steps), 1e6 * clock_cost, 100.0 * (harness / floor - 1.0), trials,
               m.grasps.size());
   std::printf("  steps per trial by protocol:");
   for (const auto& [name, n] : protocol_steps) std::printf(" %s %.0f", name.c_str(), double(n) / trials);
