@@ -10,6 +10,7 @@
 #include "planner/scene_io.h"
 #include "sim/calibration.h"
 #include "validation/validate_run.h"
+#include "validation/verdict_set.h"
 
 namespace graspcheck {
 namespace {
@@ -67,71 +68,32 @@ constexpr double kMinVerdictAgreement = 0.95;
 constexpr int kGraspsPerPair = 6;
 
 TEST(Calibration, HalvingTheTimeStepKeepsVerdicts) {
-  int same = 0, total = 0, raw_same = 0, raw_total = 0, unstable = 0;
-  const char* objects[] = {"box",   "bottle", "cylinder", "glass",   "l_bracket",
-                           "mug",   "sphere", "t_handle", "torus",   "u_bracket"};
-  for (const char* gripper : {"parallel_jaw", "three_contact"})
-    for (const char* name : objects) {
-      Scene scene = SceneFromMesh(std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/" + name + ".obj");
-      scene.gripper = gripper;
-      auto problem = MakePlanningProblem(scene, LoadOptions{});
-      ASSERT_TRUE(problem.ok()) << name << ": " << problem.error().ToString();
-      PlanParams pp;
-      pp.candidates = 80;
-      PlanResult plan = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, pp);
-      ValidationJob job;
-      job.gripper = problem->gripper;
-      job.object.name = name;
-      job.object.mass = problem->object_mass;
-      job.object.rho = problem->rho;
-      auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-      auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
-      ASSERT_TRUE(shape.ok()) << name;
-      job.object.shape = *shape;
-      for (const auto& c : plan.candidates)
-        if (c.filters.geometric_ok() && static_cast<int>(job.grasps.size()) < kGraspsPerPair) job.grasps.push_back(c);
-      std::vector<std::vector<TrialRecord>> runs;
-      const double base_dt = SimParams{}.world.time_step;
-      for (double dt : {base_dt, 0.5 * base_dt}) {
-        job.params = SimParams{};
-        job.params.world.time_step = dt;
-        ValidateOptions opt;
-        opt.jobs = 2;
-        opt.keep_states = false;
-        auto sum = RunValidation(job, opt);
-        ASSERT_TRUE(sum.ok()) << sum.error().ToString();
-        runs.push_back(sum->records);
-      }
-      // A verdict is compared where both runs produced one: a protocol not run (close failed)
-      // is the close verdict's consequence, not another verdict; unstable is no verdict at all
-      // (issue 4: never success or failure). Raw counts are printed too.
-      int obj_same = 0, obj_total = 0;
-      for (size_t i = 0; i < runs[0].size(); ++i)
-        for (size_t p = 0; p < runs[0][i].protocols.size(); ++p) {
-          const ProtocolResult &ra = runs[0][i].protocols[p], &rb = runs[1][i].protocols[p];
-          const Outcome a = ra.outcome, b = rb.outcome;
-          ++raw_total;
-          raw_same += a == b;
-          if (a == Outcome::kUnstable || b == Outcome::kUnstable) ++unstable;
-          if (a == Outcome::kNotRun || b == Outcome::kNotRun || a == Outcome::kUnstable || b == Outcome::kUnstable)
-            continue;
-          ++obj_total;
-          obj_same += a == b;
-          if (a != b)
-            std::printf("  %s %s grasp %d %s: %s -> %s (%.1f mm %.1f deg / %.1f mm %.1f deg)\n", gripper, name,
-                        runs[0][i].grasp_id, ra.protocol.c_str(), OutcomeName(a), OutcomeName(b),
-                        1e3 * ra.max_translation, ra.max_rotation * 180 / 3.14159265358979,
-                        1e3 * rb.max_translation, rb.max_rotation * 180 / 3.14159265358979);
-        }
-      std::printf("%-13s %-10s %d of %d verdicts unchanged at dt/2\n", gripper, name, obj_same, obj_total);
-      same += obj_same;
-      total += obj_total;
+  auto cases = BundledVerdictSet(GRASPCHECK_SOURCE_DIR, kGraspsPerPair);
+  ASSERT_TRUE(cases.ok()) << cases.error().ToString();
+  VerdictAgreement all;
+  for (VerdictSetCase& c : *cases) {
+    std::vector<std::vector<TrialRecord>> runs;
+    const double base_dt = SimParams{}.world.time_step;
+    for (double dt : {base_dt, 0.5 * base_dt}) {
+      c.job.params = SimParams{};
+      c.job.params.world.time_step = dt;
+      ValidateOptions opt;
+      opt.jobs = 2;
+      opt.keep_states = false;
+      auto sum = RunValidation(c.job, opt);
+      ASSERT_TRUE(sum.ok()) << sum.error().ToString();
+      runs.push_back(sum->records);
     }
-  ASSERT_GT(total, 0);
+    const VerdictAgreement v = CompareVerdicts(runs[0], runs[1]);
+    for (const std::string& change : v.changes) std::printf("  %s %s %s\n", c.gripper.c_str(), c.object.c_str(), change.c_str());
+    std::printf("%-13s %-10s %d of %d verdicts unchanged at dt/2\n", c.gripper.c_str(), c.object.c_str(), v.same, v.total);
+    all.Add(v);
+  }
+  ASSERT_GT(all.total, 0);
   std::printf("time step halving: %d of %d verdicts unchanged (%.1f %%); raw, counting not-run and unstable: %d of %d "
               "(%d unstable in either run)\n",
-              same, total, 100.0 * same / total, raw_same, raw_total, unstable);
-  EXPECT_GE(double(same) / total, kMinVerdictAgreement);
+              all.same, all.total, 100.0 * all.fraction(), all.raw_same, all.raw_total, all.unstable);
+  EXPECT_GE(all.fraction(), kMinVerdictAgreement);
 }
 
 }  // namespace
