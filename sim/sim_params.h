@@ -14,7 +14,11 @@ namespace graspcheck {
 
 struct WorldParams {
   double time_step = 1.0 / 240.0;   // s, fixed; each stepSimulation call advances exactly one step
-  int solver_iterations = 100;      // sequential-impulse iterations per step (at most)
+  // Sequential-impulse iterations per step (at most). 70, not 100: on the bundled verdict set
+  // (tests/bench/sim_settings_bench) 70 and 100 agree equally often with a reference world (dt/4,
+  // 2x iterations): 270 of 283 verdicts both; 70 keeps 98.2 % of its verdicts at dt/2 (100:
+  // 96.7 %) and costs ~14 % less CPU. 50 and 60 agree less often with the reference.
+  int solver_iterations = 70;
   double residual_threshold = 1e-12;  // (N s)^2, iterations stop once the squared impulse change is below
   double erp = 0.2;                 // penetration correction per step (non-split and deep contacts)
   double erp2 = 0.2;                // split-impulse penetration correction
@@ -81,15 +85,17 @@ struct OutcomeParams {
 };
 
 struct CloseParams {
-  double approach_speed = 0.5;        // m/s, palm from pregrasp to grasp pose
+  // m/s, palm from pregrasp to grasp pose through free space (0.5 and 2 m/s gave the same
+  // verdicts on the bundled verdict set; 1 m/s takes 12 steps for the 5 cm pregrasp distance).
+  double approach_speed = 1.0;
   double fast_close_speed = 0.3;      // m/s (rad/s), finger speed until near the planned touch
   double slow_close_speed = 0.05;     // m/s (rad/s), finger speed for the last `slow_zone`
   double slow_zone = 0.006;           // m (rad), distance before the planned first touch
   double max_close_time = 1.0;        // s, closing gives up after this
   double force_ramp_time = 0.05;      // s, grip force ramp once every finger touches
   double stall_speed = 2e-3;          // m/s (rad/s), fingers slower than this are stalled
-  double stall_time = 0.03;           // s, stalled this long (with contact) ends closing
-  double settle_time = 0.1;           // s, held after stall at least this long
+  double stall_time = 0.02;           // s, stalled this long (with contact) ends closing (0.03: same verdicts)
+  double settle_time = 0.05;          // s, held after stall at least this long (0.1: same verdicts)
   // s: the settle goes on until the object rests relative to the palm (the early-stop speeds),
   // at most this long; a grasp still moving is not saved as settled before then (a grasp being
   // squeezed out moved a few cm/s after 0.1 s and dropped in every branch).
@@ -101,7 +107,11 @@ struct CloseParams {
 struct Gravity6Params {
   double gravity = 9.81;              // m/s^2
   double hold_time = 0.5;             // s per direction (early stop when certain)
-  double min_time = 0.1;              // s before an early "held" stop is allowed
+  // s before an early "held" stop is allowed. Certain at 0.05 s too: an object below 1 mm/s and
+  // 20 mrad/s 0.05 s after the load was applied accelerates below 0.02 m/s^2 and 0.4 rad/s^2, so
+  // the rest of the 0.5 s hold adds at most ~2.5 mm and ~2.8 deg (thresholds 1 cm, 10 deg).
+  // 0.1 s gave the same verdicts on the bundled verdict set.
+  double min_time = 0.05;
   nlohmann::json ToJson() const;
 };
 
