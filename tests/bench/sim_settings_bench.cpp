@@ -183,10 +183,10 @@ int main(int argc, char** argv) {
     std::string half;
     if (halving) {
       const graspcheck::VerdictAgreement h = agree(r, run(*v, 0.5));
-      char c[64];
-      std::snprintf(c, sizeof c, "%16s", (std::to_string(h.same) + "/" + std::to_string(h.total) + " " +
-                                          std::to_string(100 * h.fraction()).substr(0, 4) + "%").c_str());
-      half = c;
+      char c[64], d[64];
+      std::snprintf(c, sizeof c, "%d/%d %.1f%%", h.same, h.total, 100 * h.fraction());
+      std::snprintf(d, sizeof d, "%16s", c);
+      half = d;
     }
     std::printf("%-12s %-28s %10.0f %12.1f %16s %16s%s\n", v->name.c_str(), v->what.c_str(), double(r.steps) / r.trials,
                 1e3 * r.cpu_s / r.trials, a, b, half.c_str());
