@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "planner/file_io.h"
@@ -106,7 +107,8 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, std::clamp(options.compression_level, 0, 9));
   if (options.rle) png_set_compression_strategy(png, Z_RLE);
-  if (options.fast_filters) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  if (options.no_filter) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  else if (options.fast_filters) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   if (options.dpi > 0) {
     const auto ppm = static_cast<png_uint_32>(std::lround(options.dpi / 0.0254));
     png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
@@ -126,19 +128,29 @@ Status WritePng(const Image& image, const std::string& path, const PngOptions& o
   if (!bytes) return bytes.error();
   if (options.durable) return WriteFileAtomic(path, *bytes);
   // Write a temporary file beside the target, then rename it into place (atomic, no fsync).
+  // Plain syscalls: stdio's buffer would add an allocation and a copy per picture.
   const std::string tmp = path + ".tmp" + std::to_string(::getpid()) + "_" +
                           std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return MakeError(ErrorCode::kIoError, "cannot create " + tmp + ": " + std::strerror(errno));
-  const bool wrote = std::fwrite(bytes->data(), 1, bytes->size(), f) == bytes->size();
-  const bool closed = std::fclose(f) == 0;
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return MakeError(ErrorCode::kIoError, "cannot create " + tmp + ": " + std::strerror(errno));
+  bool wrote = true;
+  for (size_t done = 0; done < bytes->size();) {
+    const ssize_t n = ::write(fd, bytes->data() + done, bytes->size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      wrote = false;
+      break;
+    }
+    done += static_cast<size_t>(n);
+  }
+  const bool closed = ::close(fd) == 0;
   if (!wrote || !closed) {
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
     return MakeError(ErrorCode::kIoError, "cannot write " + path);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
     return MakeError(ErrorCode::kIoError, "cannot rename onto " + path + ": " + why);
   }
   return Ok{};

@@ -37,6 +37,10 @@ struct PngOptions {
   double dpi = 0;              // written as pHYs when > 0 (pixels per metre = dpi / 0.0254)
   int compression_level = 6;   // zlib 0..9; 1 is several times faster than 6 for snapshots
   bool fast_filters = false;   // true: only the SUB filter (fast); false: libpng's adaptive choice
+  // true: no filter on any row (overrides fast_filters). Fastest, and on snapshots (a flat
+  // backdrop, Gouraud-shaded parts) also the smallest at zlib level 1: 0.19 ms and 5.7 kB for a
+  // 240x180 validate snapshot where SUB took 0.24 ms and 6.2 kB.
+  bool no_filter = false;
   bool rle = false;            // zlib's Z_RLE strategy (runs only): faster, for flat-shaded pictures
   bool keep_alpha = true;      // false, or every pixel opaque: written as RGB (smaller)
   // WritePng: true flushes the file to disk (fsync) before renaming it into place; false only

@@ -5,9 +5,12 @@
 #include "render/renderer.h"
 
 #include "planner/convex_hull.h"
+#include "planner/file_io.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -252,15 +255,22 @@ Expected<GLuint> CompileShader(GLenum type, const char* source) {
   return s;
 }
 
-Expected<GLuint> LinkProgram(const char* vs, const char* fs) {
+// Compiles and links; with `retrievable`, asks GL to keep the program's binary for the cache.
+Expected<GLuint> LinkProgram(const char* vs, const char* fs, bool retrievable = false) {
   auto v = CompileShader(GL_VERTEX_SHADER, vs);
   if (!v) return v.error();
   auto f = CompileShader(GL_FRAGMENT_SHADER, fs);
-  if (!f) return f.error();
+  if (!f) {
+    glDeleteShader(*v);
+    return f.error();
+  }
   GLuint p = glCreateProgram();
+  if (retrievable) glProgramParameteri(p, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
   glAttachShader(p, *v);
   glAttachShader(p, *f);
   glLinkProgram(p);
+  glDetachShader(p, *v);
+  glDetachShader(p, *f);
   glDeleteShader(*v);
   glDeleteShader(*f);
   GLint ok = 0;
@@ -273,6 +283,132 @@ Expected<GLuint> LinkProgram(const char* vs, const char* fs) {
   }
   return p;
 }
+
+// On-disk cache of linked programs (GL_ARB_get_program_binary, core in GL 4.1). Compiling the
+// snapshot program from GLSL is most of a validate process's cold start (~25 ms: Mesa builds its
+// GLSL built-in library and compiles both stages, touching ~1,700 fresh pages); loading its
+// binary takes ~1 ms. One file per program, named by a hash of the GL implementation and the
+// sources; a file that does not load (another Mesa build, a torn or foreign file) is ignored and
+// rewritten. The folder is GRASPCHECK_GL_CACHE if set ("off" disables the cache), else
+// $XDG_CACHE_HOME/graspcheck/gl_programs, else $HOME/.cache/graspcheck/gl_programs.
+constexpr char kProgramCacheMagic[8] = {'G', 'C', 'P', 'R', 'O', 'G', '0', '1'};
+constexpr size_t kProgramCacheHeader = 8 + 8 + 4 + 4;  // magic, key, binary format, length
+constexpr size_t kMaxProgramBinaryBytes = 64u << 20;   // a sanity bound on a cache file's payload
+
+std::string ProgramCacheDir() {
+  if (const char* d = std::getenv("GRASPCHECK_GL_CACHE"); d && *d) return std::string(d) == "off" ? "" : d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/graspcheck/gl_programs";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.cache/graspcheck/gl_programs";
+  return "";
+}
+
+uint64_t Fnv1a64(const std::string& s, uint64_t h = 1469598103934665603ull) {
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void PutU64(std::string* out, uint64_t v) {
+  for (int i = 0; i < 8; ++i) out->push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+void PutU32(std::string* out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out->push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+uint64_t GetLe(const std::string& in, size_t at, int bytes) {
+  uint64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(static_cast<unsigned char>(in[at + i])) << (8 * i);
+  return v;
+}
+
+// Reads a whole small file without iostreams; empty when absent or unreadable.
+std::string ReadSmallFile(const std::string& path) {
+  std::string out;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return out;
+  char buf[16384];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
+    out.append(buf, n);
+    if (out.size() > kMaxProgramBinaryBytes + kProgramCacheHeader) {
+      out.clear();
+      break;
+    }
+  }
+  std::fclose(f);
+  return out;
+}
+
+struct ProgramCache {
+  std::string dir;        // empty: disabled
+  std::string gl_id;      // GL_VENDOR, GL_RENDERER, GL_VERSION and GLSL version
+  GLint formats = 0;      // GL_NUM_PROGRAM_BINARY_FORMATS (0: no binaries; the cache is off)
+  mutable int loaded = 0, compiled = 0, stored = 0;
+
+  std::string PathFor(uint64_t key) const {
+    char name[32];
+    std::snprintf(name, sizeof name, "%016llx.bin", static_cast<unsigned long long>(key));
+    return dir + "/" + name;
+  }
+
+  // A program from the cache, or 0.
+  GLuint Load(uint64_t key) const {
+    if (dir.empty() || formats <= 0) return 0;
+    const std::string bytes = ReadSmallFile(PathFor(key));
+    if (bytes.size() < kProgramCacheHeader || std::memcmp(bytes.data(), kProgramCacheMagic, 8) != 0) return 0;
+    if (GetLe(bytes, 8, 8) != key) return 0;
+    const auto format = static_cast<GLenum>(GetLe(bytes, 16, 4));
+    const auto length = static_cast<size_t>(GetLe(bytes, 20, 4));
+    if (length == 0 || length != bytes.size() - kProgramCacheHeader) return 0;
+    GLuint p = glCreateProgram();
+    glProgramBinary(p, format, bytes.data() + kProgramCacheHeader, static_cast<GLsizei>(length));
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    // A refused binary raises GL_INVALID_ENUM (unknown format) or leaves the link status false.
+    while (glGetError() != GL_NO_ERROR) ok = 0;
+    if (!ok) {
+      glDeleteProgram(p);
+      return 0;
+    }
+    return p;
+  }
+
+  // Stores a linked program's binary; failures only cost the next process a compile.
+  void Store(uint64_t key, GLuint p) const {
+    if (dir.empty() || formats <= 0) return;
+    GLint length = 0;
+    glGetProgramiv(p, GL_PROGRAM_BINARY_LENGTH, &length);
+    if (length <= 0 || static_cast<size_t>(length) > kMaxProgramBinaryBytes) return;
+    std::string binary(static_cast<size_t>(length), '\0');
+    GLenum format = 0;
+    GLsizei written = 0;
+    glGetProgramBinary(p, length, &written, &format, binary.data());
+    if (glGetError() != GL_NO_ERROR || written <= 0) return;
+    binary.resize(static_cast<size_t>(written));
+    std::string file(kProgramCacheMagic, 8);
+    PutU64(&file, key);
+    PutU32(&file, format);
+    PutU32(&file, static_cast<uint32_t>(binary.size()));
+    file += binary;
+    if (!MakeDirectories(dir)) return;
+    if (WriteFileAtomic(PathFor(key), file)) ++stored;
+  }
+
+  // Compiles and links (vs, fs), or loads them from the cache.
+  Expected<GLuint> Link(const std::string& vs, const std::string& fs) const {
+    const uint64_t key = Fnv1a64(fs, Fnv1a64(vs, Fnv1a64(gl_id + '\0')));
+    if (GLuint p = Load(key)) {
+      ++loaded;
+      return p;
+    }
+    auto p = LinkProgram(vs.c_str(), fs.c_str(), /*retrievable=*/!dir.empty() && formats > 0);
+    if (!p) return p;
+    ++compiled;
+    Store(key, *p);
+    return p;
+  }
+};
 
 // Indexed vertices [pos3 normal3] with normals smoothed across edges flatter than the crease:
 // corners of one vertex with the same smoothed normal share a GL vertex, so llvmpipe's vertex
@@ -414,6 +550,7 @@ struct Renderer::Impl {
   Program* current = nullptr;
   long long tile_counter = 0;
   GLuint shadow_program = 0;
+  ProgramCache program_cache;
   GLuint ground_vao = 0, ground_vbo = 0;
   GLuint disc_vao = 0, disc_vbo = 0;  // unit disc in rings (per-vertex fade), for per-vertex lighting
   GLsizei disc_vertices = 0;
@@ -458,7 +595,7 @@ struct Renderer::Impl {
       const bool vertex_lit = (variant & kVariantVertexLit) && !(variant & kVariantUnlit);
       const std::string vs = vertex_lit ? VertexLitHeader(variant) + kVertexLitVertexBody : std::string(kVertexShader);
       const std::string fs = vertex_lit ? VertexLitHeader(variant) + kVertexLitFragmentBody : FragmentSource(variant);
-      auto p = LinkProgram(vs.c_str(), fs.c_str());
+      auto p = program_cache.Link(vs, fs);
       if (!p) return p.error();
       Program prog;
       prog.id = *p;
@@ -554,6 +691,10 @@ struct Renderer::Impl {
     OSMesaPixelStore(OSMESA_Y_UP, 1);
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
+    program_cache.dir = ProgramCacheDir();
+    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &program_cache.formats);
+    program_cache.gl_id = GlString(GL_VENDOR) + '\n' + GlString(GL_RENDERER) + '\n' + GlString(GL_VERSION) + '\n' +
+                          GlString(GL_SHADING_LANGUAGE_VERSION);
     // No program is compiled here: each one is built on first use, so a process that only draws
     // snapshots never pays for the figure path's programs (GLSL compile and link, per process).
     // Ground: one quad, scaled and placed per frame through the model matrix (unit square).
@@ -731,6 +872,10 @@ std::string Renderer::gl_renderer() const { impl_->MakeCurrent(); return GlStrin
 std::string Renderer::gl_version() const { impl_->MakeCurrent(); return GlString(GL_VERSION); }
 int Renderer::max_samples() const { return impl_->max_samples; }
 size_t Renderer::cached_meshes() const { return impl_->meshes.size(); }
+Renderer::ProgramStats Renderer::program_stats() const {
+  const ProgramCache& c = impl_->program_cache;
+  return ProgramStats{c.formats, c.loaded, c.compiled, c.stored};
+}
 
 Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera, const RenderOptions& options) {
   Impl& I = *impl_;
@@ -813,7 +958,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   if (shadows) {
     if (auto s = I.EnsureShadowMap(std::clamp(options.shadow_map_size, 64, 8192)); !s) return s.error();
     if (!I.shadow_program) {
-      auto sp = LinkProgram(kShadowVertexShader, kShadowFragmentShader);
+      auto sp = I.program_cache.Link(kShadowVertexShader, kShadowFragmentShader);
       if (!sp) return sp.error();
       I.shadow_program = *sp;
     }

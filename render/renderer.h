@@ -107,6 +107,16 @@ class Renderer {
   int max_samples() const;
   size_t cached_meshes() const;     // meshes currently held on the GPU
 
+  // Linked shader programs of this renderer: loaded from the on-disk program cache (see
+  // renderer.cpp, GRASPCHECK_GL_CACHE), compiled from GLSL, and compiled ones stored to the cache.
+  struct ProgramStats {
+    int binary_formats = 0;  // GL_NUM_PROGRAM_BINARY_FORMATS; 0: no cache
+    int loaded = 0;
+    int compiled = 0;
+    int stored = 0;
+  };
+  ProgramStats program_stats() const;
+
  private:
   Renderer();
   struct Impl;

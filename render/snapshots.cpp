@@ -109,17 +109,30 @@ Expected<std::vector<std::string>> RenderTrialSnapshots(const SnapshotScene& sce
                                                         const std::string& results_dir, const std::string& stem) {
   auto renderer = ThreadRenderer();
   if (!renderer) return renderer.error();
-  if (auto s = MakeDirectories(results_dir + "/snapshots"); !s) return s.error();
+  // The folder is made (and checked writable) once per thread and results folder, not per trial;
+  // if it disappears later, a failed write makes it again and retries once.
+  thread_local std::string made_dir;
+  const std::string dir = results_dir + "/snapshots";
+  if (made_dir != dir) {
+    if (auto s = MakeDirectories(dir); !s) return s.error();
+    made_dir = dir;
+  }
   std::vector<std::string> paths;
   PngOptions po;
   po.compression_level = scene.params.png_compression;
-  po.fast_filters = true;
+  po.no_filter = true;  // fastest and, for these flat pictures, smallest (PngOptions::no_filter)
   po.durable = false;  // still atomic (rename); an fsync per picture would cost more than drawing it
   for (size_t i = 0; i < frames.size(); ++i) {
     auto img = RenderSnapshot(**renderer, scene, frames[i]);
     if (!img) return img.error();
     const std::string rel = "snapshots/" + SafeName(stem) + "_" + std::to_string(i) + "_" + SafeName(frames[i].label) + ".png";
-    if (auto s = WritePng(*img, results_dir + "/" + rel, po); !s) return s.error();
+    auto written = WritePng(*img, results_dir + "/" + rel, po);
+    if (!written) {
+      made_dir.clear();
+      if (auto s = MakeDirectories(dir); !s) return s.error();
+      made_dir = dir;
+      if (written = WritePng(*img, results_dir + "/" + rel, po); !written) return written.error();
+    }
     paths.push_back(rel);
   }
   return paths;

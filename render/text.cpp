@@ -1,8 +1,16 @@
 #include "render/text.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
+#include <unordered_map>
 #include <vector>
 
 #pragma GCC diagnostic push
@@ -25,28 +33,88 @@ namespace graspcheck {
 namespace {
 
 struct Font {
-  std::string bytes;
+  std::string bytes;                  // the file, when it could not be mapped
+  const unsigned char* data = nullptr;  // the file's bytes (mapped read-only, or bytes.data())
+  size_t size = 0;
   stbtt_fontinfo info;
   std::string error;
 };
 
 // Loaded once per process; stbtt_fontinfo is read-only after init, so threads can share it.
+// The file is mapped, not read: stb_truetype touches a few tables of DejaVu Sans' 740 kB, and
+// copying all of it cost a validate process ~5 ms of page faults on this machine.
 const Font& GetFont() {
   static Font font;
   static std::once_flag once;
   std::call_once(once, [] {
     const char* env = std::getenv("GRASPCHECK_FONT");
     const std::string path = env && *env ? env : GRASPCHECK_FONT_PATH;
-    auto bytes = ReadFile(path);
-    if (!bytes) {
-      font.error = "font " + path + " not found (install Debian's fonts-dejavu-core)";
-      return;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st {};
+    if (fd >= 0 && ::fstat(fd, &st) == 0 && st.st_size > 0) {
+      void* m = ::mmap(nullptr, static_cast<size_t>(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+      if (m != MAP_FAILED) {  // kept for the life of the process, like the fontinfo that points into it
+        font.data = static_cast<const unsigned char*>(m);
+        font.size = static_cast<size_t>(st.st_size);
+      }
     }
-    font.bytes = std::move(*bytes);
-    const auto* data = reinterpret_cast<const unsigned char*>(font.bytes.data());
-    if (!stbtt_InitFont(&font.info, data, stbtt_GetFontOffsetForIndex(data, 0))) font.error = "cannot parse font " + path;
+    if (fd >= 0) ::close(fd);
+    if (!font.data) {
+      auto bytes = ReadFile(path);
+      if (!bytes) {
+        font.error = "font " + path + " not found (install Debian's fonts-dejavu-core)";
+        return;
+      }
+      font.bytes = std::move(*bytes);
+      font.data = reinterpret_cast<const unsigned char*>(font.bytes.data());
+      font.size = font.bytes.size();
+    }
+    const int offset = stbtt_GetFontOffsetForIndex(font.data, 0);
+    if (font.size < 12 || offset < 0 || !stbtt_InitFont(&font.info, font.data, offset)) font.error = "cannot parse font " + path;
   });
   return font;
+}
+
+// A rasterised glyph: coverage bitmap and its box relative to the pen on the baseline.
+struct Glyph {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<unsigned char> coverage;
+};
+
+// Glyphs already rasterised by this thread, by code point, scale and subpixel offset (exact
+// float bits, so a cached glyph is the very bitmap stb_truetype would make). Snapshot labels
+// repeat a few words ("close: held") thousands of times in a run.
+const Glyph& CachedGlyph(const Font& f, int codepoint, float scale, float frac) {
+  struct Key {
+    int cp;
+    uint32_t scale_bits, frac_bits;
+    bool operator==(const Key& o) const { return cp == o.cp && scale_bits == o.scale_bits && frac_bits == o.frac_bits; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      return (static_cast<size_t>(k.cp) * 0x9E3779B97F4A7C15ull) ^ (static_cast<size_t>(k.scale_bits) << 17) ^ k.frac_bits;
+    }
+  };
+  constexpr size_t kMaxCachedGlyphs = 4096;  // a bound on memory (~1 MB of small glyphs); cleared when full
+  thread_local std::unordered_map<Key, Glyph, KeyHash> cache;
+  Key key{codepoint, 0, 0};
+  std::memcpy(&key.scale_bits, &scale, sizeof scale);
+  std::memcpy(&key.frac_bits, &frac, sizeof frac);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  if (cache.size() >= kMaxCachedGlyphs) cache.clear();
+  Glyph g;
+  int bx0, by0, bx1, by1;
+  stbtt_GetCodepointBitmapBoxSubpixel(&f.info, codepoint, scale, scale, frac, 0, &bx0, &by0, &bx1, &by1);
+  g.x0 = bx0;
+  g.y0 = by0;
+  g.w = bx1 - bx0;
+  g.h = by1 - by0;
+  if (g.w > 0 && g.h > 0) {
+    g.coverage.assign(static_cast<size_t>(g.w) * g.h, 0);
+    stbtt_MakeCodepointBitmapSubpixel(&f.info, g.coverage.data(), g.w, g.h, g.w, scale, scale, frac, 0, codepoint);
+  }
+  return cache.emplace(key, std::move(g)).first->second;
 }
 
 // Decodes UTF-8; invalid bytes become U+FFFD.
@@ -101,21 +169,17 @@ Status DrawText(Image* image, int x0, int y0, const std::string& utf8, const Tex
   const int baseline = y0 + static_cast<int>(std::ceil(ascent * scale));
   const std::vector<int> cps = DecodeUtf8(utf8);
   double pen = x0;
-  std::vector<unsigned char> bitmap;
   for (size_t i = 0; i < cps.size(); ++i) {
     int advance = 0, lsb = 0;
     stbtt_GetCodepointHMetrics(&f.info, cps[i], &advance, &lsb);
     const float frac = static_cast<float>(pen - std::floor(pen));
-    int bx0, by0, bx1, by1;
-    stbtt_GetCodepointBitmapBoxSubpixel(&f.info, cps[i], scale, scale, frac, 0, &bx0, &by0, &bx1, &by1);
-    const int w = bx1 - bx0, h = by1 - by0;
+    const Glyph& glyph = CachedGlyph(f, cps[i], scale, frac);
+    const int w = glyph.w, h = glyph.h;
     if (w > 0 && h > 0) {
-      bitmap.assign(static_cast<size_t>(w) * h, 0);
-      stbtt_MakeCodepointBitmapSubpixel(&f.info, bitmap.data(), w, h, w, scale, scale, frac, 0, cps[i]);
-      const int gx = static_cast<int>(std::floor(pen)) + bx0, gy = baseline + by0;
+      const int gx = static_cast<int>(std::floor(pen)) + glyph.x0, gy = baseline + glyph.y0;
       for (int yy = 0; yy < h; ++yy)
         for (int xx = 0; xx < w; ++xx) {
-          const int cov = bitmap[static_cast<size_t>(yy) * w + xx];
+          const int cov = glyph.coverage[static_cast<size_t>(yy) * w + xx];
           if (cov == 0) continue;
           Rgba8 c = style.color;
           c.a = static_cast<uint8_t>(cov * style.color.a / 255);

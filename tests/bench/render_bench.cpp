@@ -116,7 +116,7 @@ void BM_SnapshotWithPng(benchmark::State& state) {
   const std::clock_t c0 = std::clock();  // process CPU time: includes llvmpipe's worker threads
   PngOptions po;
   po.compression_level = Bench().snapshot->params.png_compression;
-  po.fast_filters = true;
+  po.no_filter = true;  // as RenderTrialSnapshots writes them
   int i = 0;
   size_t bytes = 0;
   double png_s = 0;
@@ -194,7 +194,7 @@ void BM_ValidateSnapshot(benchmark::State& state) {
   const std::string dir = (std::filesystem::temp_directory_path() / "graspcheck_render_bench_v").string();
   PngOptions po;
   po.compression_level = scene.params.png_compression;
-  po.fast_filters = true;
+  po.no_filter = true;  // as RenderTrialSnapshots writes them
   int i = 0;
   size_t bytes = 0;
   for (auto _ : state) {
@@ -211,7 +211,7 @@ void BM_ValidateSnapshot(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
-// Args: zlib level, SUB filter only, Z_RLE, picture (0: the 640x480 bench snapshot; 1: a
+// Args: zlib level, filter (0 adaptive, 1 SUB only, 2 none), Z_RLE, picture (0: the 640x480 bench snapshot; 1: a
 // validate snapshot at its default size).
 void BM_PngEncode(benchmark::State& state) {
   Renderer* r = ThreadRenderer().value();
@@ -219,7 +219,8 @@ void BM_PngEncode(benchmark::State& state) {
                                    : RenderSnapshot(*r, *Bench().snapshot, Frame(0)).value();
   PngOptions po;
   po.compression_level = static_cast<int>(state.range(0));
-  po.fast_filters = state.range(1) != 0;
+  po.fast_filters = state.range(1) == 1;
+  po.no_filter = state.range(1) == 2;
   po.rle = state.range(2) != 0;
   size_t bytes = 0;
   for (auto _ : state) bytes = EncodePng(img, po).value().size();
@@ -242,9 +243,9 @@ BENCHMARK(BM_ValidateSnapshot)->ArgNames({"w", "h", "msaa", "shadows", "png"})
     ->Args({400, 300, 4, 0, 0})->Args({400, 300, 1, 1, 0})->Args({400, 300, 1, 0, 0})
     ->Args({240, 180, 4, 1, 0})->Args({240, 180, 4, 1, 1})->Args({240, 180, 4, 1, 2})->Args({240, 180, 1, 1, 0})->Args({240, 180, 1, 1, 2})
     ->Unit(benchmark::kMillisecond)->MinTime(1.0);
-BENCHMARK(BM_PngEncode)->ArgNames({"level", "sub", "rle", "small"})
-    ->Args({1, 1, 0, 0})->Args({1, 1, 1, 0})->Args({1, 0, 1, 0})->Args({3, 1, 0, 0})->Args({6, 0, 0, 0})->Args({9, 0, 0, 0})
-    ->Args({1, 1, 0, 1})->Args({1, 1, 1, 1})->Args({1, 0, 1, 1})->Args({1, 0, 0, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngEncode)->ArgNames({"level", "filter", "rle", "small"})
+    ->Args({1, 1, 0, 0})->Args({1, 2, 0, 0})->Args({1, 1, 1, 0})->Args({1, 0, 1, 0})->Args({3, 1, 0, 0})->Args({6, 0, 0, 0})->Args({9, 0, 0, 0})
+    ->Args({1, 1, 0, 1})->Args({1, 2, 0, 1})->Args({1, 1, 1, 1})->Args({1, 0, 1, 1})->Args({1, 0, 0, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace graspcheck

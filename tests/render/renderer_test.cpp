@@ -1,8 +1,14 @@
 // Exact checks of the OSMesa renderer that need no golden image.
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -33,6 +39,24 @@ double SignedVolume(const TriangleMesh& m) {
   double v = 0;
   for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6;
   return v;
+}
+
+std::string ReadFileOrEmpty(const std::filesystem::path& path) {
+  std::string out;
+  if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+    char buf[4096];
+    size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) out.append(buf, n);
+    std::fclose(f);
+  }
+  return out;
+}
+
+void WriteBytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr) << path;
+  ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
+  std::fclose(f);
 }
 
 Camera FrontCamera(double distance) {
@@ -354,6 +378,118 @@ TEST(PerVertexLighting, LooksLikePerPixelShading) {
   EXPECT_LT(sum / covered, kMeanLevels) << covered;
 }
 
+// Sets an environment variable for one scope (the program cache reads its folder per context).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* old = std::getenv(name)) old_ = old, had_ = true;
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (had_) ::setenv(name_, old_.c_str(), 1);
+    else ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::string old_;
+  bool had_ = false;
+};
+
+std::vector<std::filesystem::path> FilesIn(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  if (std::filesystem::exists(dir))
+    for (const auto& e : std::filesystem::directory_iterator(dir)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The figure path (per-pixel, shadow map: two programs) and the snapshot path (per-vertex).
+void DrawBothPaths(Renderer& r, Image* figure, Image* snapshot) {
+  const RenderScene scene = LitScene();
+  const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
+  RenderOptions opt;
+  opt.width = 160;
+  opt.height = 120;
+  *figure = r.Render(scene, cam, opt).value();
+  opt.per_vertex_lighting = true;
+  opt.msaa_samples = 1;
+  *snapshot = r.Render(scene, cam, opt).value();
+}
+
+TEST(ProgramCache, SecondContextLoadsTheProgramsAndDrawsTheSamePicture) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("graspcheck_gl_cache_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ScopedEnv env("GRASPCHECK_GL_CACHE", dir.string());
+  Image fig1, snap1, fig2, snap2;
+  Renderer::ProgramStats first;
+  {
+    auto r = Renderer::Create();
+    ASSERT_TRUE(r.ok()) << r.error().ToString();
+    if ((*r)->program_stats().binary_formats == 0) GTEST_SKIP() << "this GL offers no program binary format: no cache";
+    DrawBothPaths(**r, &fig1, &snap1);
+    first = (*r)->program_stats();
+  }
+  EXPECT_EQ(first.loaded, 0);
+  EXPECT_GE(first.compiled, 3);  // per-pixel scene, shadow map, per-vertex scene
+  EXPECT_EQ(first.stored, first.compiled);
+  ASSERT_EQ(FilesIn(dir).size(), static_cast<size_t>(first.stored));
+  {
+    auto r = Renderer::Create();
+    ASSERT_TRUE(r.ok());
+    DrawBothPaths(**r, &fig2, &snap2);
+    const auto st = (*r)->program_stats();
+    EXPECT_EQ(st.loaded, first.compiled);
+    EXPECT_EQ(st.compiled, 0);
+    EXPECT_EQ(st.stored, 0);
+  }
+  EXPECT_TRUE(fig1 == fig2);
+  EXPECT_TRUE(snap1 == snap2);
+
+  // Damaged files (one cut short, the others with a byte flipped inside the GL binary) are not
+  // used: each program is compiled again, draws the same picture, and its file is rewritten.
+  const auto files = FilesIn(dir);
+  for (size_t i = 0; i < files.size(); ++i) {
+    std::string bytes = ReadFileOrEmpty(files[i]);
+    ASSERT_GT(bytes.size(), 64u);
+    if (i == 0) bytes.resize(12);
+    else bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
+    WriteBytes(files[i], bytes);
+  }
+  {
+    auto r = Renderer::Create();
+    ASSERT_TRUE(r.ok());
+    DrawBothPaths(**r, &fig2, &snap2);
+    const auto st = (*r)->program_stats();
+    EXPECT_EQ(st.loaded, 0);
+    EXPECT_EQ(st.compiled, first.compiled);
+    EXPECT_EQ(st.stored, first.compiled);
+  }
+  EXPECT_TRUE(fig1 == fig2);
+  EXPECT_TRUE(snap1 == snap2);
+  {
+    auto r = Renderer::Create();
+    ASSERT_TRUE(r.ok());
+    DrawBothPaths(**r, &fig2, &snap2);
+    EXPECT_EQ((*r)->program_stats().loaded, first.compiled);  // the rewritten files load
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ProgramCache, OffCompilesAndWritesNothing) {
+  namespace fs = std::filesystem;
+  ScopedEnv env("GRASPCHECK_GL_CACHE", "off");
+  auto r = Renderer::Create();
+  ASSERT_TRUE(r.ok());
+  Image fig, snap;
+  DrawBothPaths(**r, &fig, &snap);
+  const auto st = (*r)->program_stats();
+  EXPECT_EQ(st.loaded, 0);
+  EXPECT_GE(st.compiled, 3);
+  EXPECT_EQ(st.stored, 0);
+}
+
 TEST(Renderer, MeshCacheReleasesDroppedMeshes) {
   {
     RenderScene scene = LitScene();
@@ -389,6 +525,27 @@ TEST(Png, RoundTripIsTheRightWayUpWithDpi) {
   auto dpi = ReadPngDpi(path);
   ASSERT_TRUE(dpi.ok());
   EXPECT_NEAR(*dpi, 300.0, 0.02);  // pHYs stores whole pixels per metre: 11811 ppm = 299.99 dpi
+  std::filesystem::remove(path);
+}
+
+TEST(Png, UnfilteredRowsRoundTripExactly) {
+  // PngOptions::no_filter (snapshots): a gradient, a flat run and a translucent pixel survive exactly.
+  Image img(37, 11, Rgba8{200, 200, 190, 255});
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < 20; ++x) img.set(x, y, Rgba8{static_cast<uint8_t>(7 * x), static_cast<uint8_t>(20 * y), 99, 255});
+  Image translucent = img;
+  translucent.set(30, 5, Rgba8{1, 2, 3, 40});
+  PngOptions po;
+  po.compression_level = 1;
+  po.no_filter = true;
+  po.durable = false;
+  const std::string path = (std::filesystem::temp_directory_path() / "graspcheck_png_nofilter.png").string();
+  for (const Image* im : {&img, &translucent}) {
+    ASSERT_TRUE(WritePng(*im, path, po).ok());
+    auto back = ReadPng(path);
+    ASSERT_TRUE(back.ok()) << back.error().ToString();
+    EXPECT_TRUE(*back == *im);
+  }
   std::filesystem::remove(path);
 }
 

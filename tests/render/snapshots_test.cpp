@@ -1,6 +1,7 @@
 // Snapshots for validate, contact sheets and text labels.
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -157,6 +158,36 @@ TEST(Text, RealFontRasterises) {
     }
   EXPECT_GT(ink, 100);
   EXPECT_GT(grey, 20);
+}
+
+TEST(Text, CachedGlyphsDrawTheSamePixelsAsFreshOnes) {
+  // Glyph bitmaps are cached per thread: a thread that has drawn a label many times draws the
+  // very pixels of a new thread that rasterises it for the first time.
+  TextStyle s;
+  s.pixel_height = 13.7;  // fractional advances: several subpixel offsets per glyph
+  s.color = Rgba8{255, 255, 255, 255};
+  auto draw = [&s] {
+    Image img(160, 24, Rgba8{40, 170, 70, 255});
+    EXPECT_TRUE(DrawText(&img, 3, 2, "gravity6: slipped", s).ok());
+    return img;
+  };
+  Image warm;
+  for (int i = 0; i < 3; ++i) warm = draw();
+  Image fresh;
+  std::thread([&] { fresh = draw(); }).join();
+  EXPECT_TRUE(warm == fresh);
+  EXPECT_FALSE(warm == Image(160, 24, Rgba8{40, 170, 70, 255}));  // something was drawn
+}
+
+TEST(Snapshots, FolderRemovedDuringARunIsMadeAgain) {
+  // The snapshots folder is made once per thread; if it disappears, the next trial makes it again.
+  const std::string dir = TempDir("snap_gone");
+  ASSERT_TRUE(RenderTrialSnapshots(F().scene, {Frame("close", "held")}, dir, "a").ok());
+  fs::remove_all(dir);
+  auto again = RenderTrialSnapshots(F().scene, {Frame("close", "held")}, dir, "b");
+  ASSERT_TRUE(again.ok()) << again.error().ToString();
+  EXPECT_TRUE(fs::exists(dir + "/" + again->at(0)));
+  fs::remove_all(dir);
 }
 
 TEST(ContactSheet, GridOfCellsWithCaptionBars) {
