@@ -14,11 +14,11 @@ namespace graspcheck {
 
 struct WorldParams {
   double time_step = 1.0 / 240.0;   // s, fixed; each stepSimulation call advances exactly one step
-  // Sequential-impulse iterations per step (at most). 70, not 100: on the bundled verdict set
-  // (tests/bench/sim_settings_bench) 70 and 100 agree equally often with a reference world (dt/4,
-  // 2x iterations): 270 of 283 verdicts both; 70 keeps 98.2 % of its verdicts at dt/2 (100:
-  // 96.7 %) and costs ~14 % less CPU. 50 and 60 agree less often with the reference.
-  int solver_iterations = 70;
+  // Sequential-impulse iterations per step (at most). 90, not 100: against a converged reference
+  // world (dt/4, 200 iterations) 90 and 100 agree equally often, on the default suite's 240 grasps
+  // (94.7 % of per-protocol verdicts both; 80: 94.3 %, 70: 93.8 %) and on the bundled verdict set
+  // (tests/bench/sim_settings_bench: 270 and 271 of 283); 90 keeps 96.8 % at dt/2, like 100.
+  int solver_iterations = 90;
   double residual_threshold = 1e-12;  // (N s)^2, iterations stop once the squared impulse change is below
   double erp = 0.2;                 // penetration correction per step (non-split and deep contacts)
   double erp2 = 0.2;                // split-impulse penetration correction
@@ -93,8 +93,8 @@ struct CloseParams {
   double slow_zone = 0.006;           // m (rad), distance before the planned first touch
   double max_close_time = 1.0;        // s, closing gives up after this
   double force_ramp_time = 0.05;      // s, grip force ramp once every finger touches
-  double stall_speed = 2e-3;          // m/s (rad/s), fingers slower than this are stalled
-  double stall_time = 0.02;           // s, stalled this long (with contact) ends closing (0.03: same verdicts)
+  double stall_speed = 2e-3;          // m/s (rad/s), fingers whose mean speed over stall_time is below this are stalled
+  double stall_time = 0.02;           // s, stalled this long (with contact) ends closing
   double settle_time = 0.05;          // s, held after stall at least this long (0.1: same verdicts)
   // s: the settle goes on until the object rests relative to the palm (the early-stop speeds),
   // at most this long; a grasp still moving is not saved as settled before then (a grasp being

@@ -275,7 +275,12 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
   // and all are stalled for stall_time.
   const int close_steps = static_cast<int>(std::ceil(cp.max_close_time / dt));
   const int stall_steps = std::max(1, static_cast<int>(std::ceil(cp.stall_time / dt)));
-  int stalled = 0, squeeze_from = -1;
+  int at_full_force = 0, squeeze_from = -1;
+  // Finger joint values of the last stall_steps + 1 steps at full force (a ring). "Stalled" is a
+  // mean speed below stall_speed over stall_time, not an instantaneous one: a squeezing finger on
+  // compliant contacts can keep a ~20 um, ~25 Hz limit cycle (+-4 mm/s, measured on a pinched
+  // box at 70 solver iterations) whose speed never stays below 2 mm/s for 20 ms in a row.
+  std::vector<Eigen::VectorXd> q_ring(stall_steps + 1, Eigen::VectorXd::Zero(fingers));
   bool closed = false;
   Outcome close_fail = Outcome::kHeld;
   for (int k = 1; k <= close_steps; ++k) {
@@ -305,7 +310,7 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
       return r;
     }
     if (r.steps % std::max(1L, std::lround(op.sample_period / dt)) == 0) r.contact_count.push_back(c.points);
-    bool all_slow = true, all_touch = true;
+    bool all_touch = true;
     for (int f = 0; f < fingers; ++f)
       if (c.finger_points[f] == 0) all_touch = false;
     // Squeeze once every finger touches (a lone finger keeps pushing at the slow speed),
@@ -316,11 +321,17 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
       level = std::min(1.0, (k - squeeze_from + 1) * dt / std::max(cp.force_ramp_time, dt));
       for (int f = 0; f < fingers; ++f) w.SetFingerSqueeze(f, level);
     }
-    for (int f = 0; f < fingers; ++f) {
-      if (std::abs(w.FingerJointSpeed(f)) >= cp.stall_speed) all_slow = false;
+    at_full_force = level >= 1.0 ? at_full_force + 1 : 0;
+    bool stalled = false;
+    if (at_full_force > 0) {
+      Eigen::VectorXd& q_now = q_ring[at_full_force % q_ring.size()];
+      for (int f = 0; f < fingers; ++f) q_now[f] = w.FingerJointValue(f);
+      if (at_full_force > stall_steps) {
+        const Eigen::VectorXd& q_then = q_ring[(at_full_force - stall_steps) % q_ring.size()];
+        stalled = ((q_now - q_then).cwiseAbs().array() < cp.stall_speed * stall_steps * dt).all();
+      }
     }
-    stalled = (all_slow && level >= 1.0) ? stalled + 1 : 0;
-    if (stalled >= stall_steps) {
+    if (stalled) {
       closed = true;
       if (!all_touch) close_fail = Outcome::kDropped;
       break;

@@ -46,6 +46,7 @@ const std::vector<Variant>& Variants() {
       {"iter60", "60 solver iterations", [](SimParams* p) { p->world.solver_iterations = 60; }},
       {"iter70", "70 solver iterations", [](SimParams* p) { p->world.solver_iterations = 70; }},
       {"iter80", "80 solver iterations", [](SimParams* p) { p->world.solver_iterations = 80; }},
+      {"iter90", "90 solver iterations", [](SimParams* p) { p->world.solver_iterations = 90; }},
       {"iter100", "100 solver iterations", [](SimParams* p) { p->world.solver_iterations = 100; }},
       {"iter150", "150 solver iterations", [](SimParams* p) { p->world.solver_iterations = 150; }},
       {"slowzone3", "slow zone 3 mm", [](SimParams* p) { p->close.slow_zone = 0.003; }},

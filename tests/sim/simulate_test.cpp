@@ -48,11 +48,11 @@ TEST(Simulate, PinchedBoxHoldsEveryProtocol) {
 
 // Issue 4: two opposing velocity motors let a squeezed object drift at ~1 cm/s. Here the
 // mimic joint is a gear constraint and the grip is an exact joint force: over 1 s of pure
-// squeezing (no gravity) the object may drift at most kMaxDrift: 10x below that failure mode
-// and 10 % of the 1 cm slip threshold. What is left is the solver's unconverged residual, which
-// is not monotonic in the iteration count: 0.20, 0.70, 0.68, 0.44, 0.29 mm at 60, 70, 80, 90, 100
-// iterations (largest of the six 1 s branches; measured 2026-12-14).
-constexpr double kMaxDrift = 1e-3;  // m over 1 s
+// squeezing (no gravity) the object may drift at most kMaxDrift: 20x below that failure mode
+// and 5 % of the 1 cm slip threshold. What is left is the solver's unconverged residual, not
+// monotonic in the iteration count: 0.19, 0.70, 0.68, 0.44, 0.28 mm at 60, 70, 80, 90 (the
+// default), 100 iterations (largest of the six 1 s branches; measured 2026-12-14).
+constexpr double kMaxDrift = 5e-4;  // m over 1 s
 TEST(Simulate, SqueezedObjectDoesNotDrift) {
   SimParams p;
   p.gravity6.gravity = 0.0;          // "gravity6" with zero gravity: squeezing only
