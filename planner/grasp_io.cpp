@@ -252,6 +252,16 @@ Status WriteGraspFile(const GraspFile& file, const std::string& path) {
   return WriteFileAtomic(path, GraspFileToJson(file).dump(1) + "\n");
 }
 
+// A graspcheck grasps.json names its format as a string. Other files may carry a "format" of
+// another type (a run's units/<key>/planned.json has a number there): not ours, and no throw.
+namespace {
+bool IsGraspsFile(const json& j) {
+  if (!j.is_object()) return false;
+  const auto f = j.find("format");
+  return f != j.end() && f->is_string() && f->get<std::string>() == "graspcheck.grasps";
+}
+}  // namespace
+
 Expected<GraspFile> ReadGraspFile(const std::string& path) {
   auto text = ReadFile(path);
   if (!text) return text.error();
@@ -261,7 +271,7 @@ Expected<GraspFile> ReadGraspFile(const std::string& path) {
   } catch (const std::exception& e) {
     return Bad(path + ": not valid JSON: " + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != "graspcheck.grasps") return Bad(path + ": not a graspcheck grasps.json");
+  if (!IsGraspsFile(j)) return Bad(path + ": not a graspcheck grasps.json");
   GraspFile file;
   auto& i = file.info;
   try {
@@ -315,7 +325,7 @@ Expected<std::vector<GraspCandidate>> ReadExternalGrasps(const std::string& path
     } catch (const std::exception& e) {
       return Bad(path + ": not valid JSON: " + e.what());
     }
-    if (j.is_object() && j.value("format", "") == "graspcheck.grasps") {
+    if (IsGraspsFile(j)) {
       auto file = ReadGraspFile(path);
       if (!file) return file.error();
       return file->candidates;

@@ -137,6 +137,16 @@ TEST(ValidateCli, BadInputsGiveClearExitCodes) {
   EXPECT_EQ(Tool("validate " + BoxPlan() + "/grasps.json --protocols close,juggle --out " + out).code, 2);
   EXPECT_EQ(Tool("validate " + BoxPlan() + "/grasps.json").code, 2);
   EXPECT_EQ(Tool("validate " + BoxPlan() + "/grasps.json --jobs 0 --out " + out).code, 2);
+  // A JSON file that is neither a grasps.json nor a list of grasps, with a "format" that is not a
+  // string (a run's planned.json has a number there): an input error that says so, not a crash.
+  {
+    std::ofstream f(out + "/planned.json");
+    f << R"({"format": 1, "candidates": [], "info": {}})";
+  }
+  CliRun r = Tool("validate " + out + "/planned.json --out " + out);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("expected a list of grasps"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
 }
 
 // Issue 4: validate runs on the planner's output for every bundled object and gripper.
