@@ -415,6 +415,12 @@ Status WriteResultsFolder(const RunResults& r, const std::string& dir) {
 
 Status WriteResultsFolder(const RunResults& r, const AgreementReport& agreement, const std::string& dir) {
   if (auto s = MakeDirectories(dir); !s) return s;
+  // trials.jsonl is the run's journal: lines are appended as trials finish, so their order
+  // depends on scheduling. Once the results are complete it is rewritten in their canonical
+  // order (unit, then grasp), the same for any --jobs; only wall_time differs between runs.
+  std::string journal;
+  for (const TrialRecord& t : r.trials) journal += ToJson(t).dump() + "\n";
+  if (auto s = WriteFileAtomic((fs::path(dir) / "trials.jsonl").string(), journal); !s) return s;
   const std::vector<std::string> metrics = MetricNames(r.trials);
   if (auto s = WriteFileAtomic((fs::path(dir) / "trials.csv").string(), TrialsCsv(r.trials, metrics)); !s) return s;
   if (auto s = WriteFileAtomic((fs::path(dir) / "junit.xml").string(), JunitXml(r)); !s) return s;

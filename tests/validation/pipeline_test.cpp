@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -91,9 +93,20 @@ TEST(Pipeline, KilledRunResumesWithoutRedoingTrials) {
   std::string out;
   ASSERT_EQ(Tool("run --resume " + dir + " --jobs 2 --progress none", &out), 0) << out;
   const std::string after = ReadAll(dir + "/trials.jsonl");
-  // Finished trials are kept byte for byte, and none is simulated twice.
-  EXPECT_EQ(after.substr(0, before.size()), before);
+  // Finished trials are kept byte for byte (their wall_time too, so none was simulated again),
+  // and none is there twice. The finished run puts the journal in canonical order, so the kept
+  // lines are found anywhere in it, not as its first lines.
+  std::set<std::string> after_lines;
+  {
+    std::istringstream in(after);
+    for (std::string l; std::getline(in, l);) after_lines.insert(l);
+  }
+  std::istringstream kept_in(before.substr(0, before.rfind('\n') + 1));
+  int found = 0;
+  for (std::string l; std::getline(kept_in, l); ++found) EXPECT_TRUE(after_lines.count(l)) << "a kept trial changed: " << l.substr(0, 120);
+  EXPECT_GT(found, 0);
   EXPECT_EQ(Lines(after), total);
+  EXPECT_EQ(static_cast<int>(after_lines.size()), total);
   for (const auto& [key, text] : plans_before)
     EXPECT_EQ(ReadAll(dir + "/units/" + key + "/planned.json"), text) << key << " was planned again";
   EXPECT_EQ(ReadAll(root + "/whole/trials.csv"), ReadAll(dir + "/trials.csv"));

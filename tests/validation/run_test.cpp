@@ -107,6 +107,19 @@ TEST(Run, SameResultsWithOneOrTwoJobs) {
   MustRun(SyntheticSuite(), SyntheticPipeline({2}), d2, 2);
   EXPECT_EQ(ReadAll(d1 + "/trials.csv"), ReadAll(d2 + "/trials.csv"));
   EXPECT_EQ(SummaryWithoutTiming(d1), SummaryWithoutTiming(d2));
+  // The journal too, in the same order, line for line (wall_time aside).
+  auto journal = [](const std::string& dir) {
+    std::vector<std::string> lines;
+    std::istringstream in(ReadAll(dir + "/trials.jsonl"));
+    for (std::string l; std::getline(in, l);) {
+      nlohmann::json j = nlohmann::json::parse(l);
+      j.erase("wall_time");
+      lines.push_back(j.dump());
+    }
+    return lines;
+  };
+  EXPECT_FALSE(journal(d1).empty());
+  EXPECT_EQ(journal(d1), journal(d2));
   fs::remove_all(d1);
   fs::remove_all(d2);
 }
