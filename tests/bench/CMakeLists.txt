@@ -1,5 +1,5 @@
 # Google Benchmark binaries, one per *_bench.cpp, built into build/bench/.
-# `graspcheck bench` runs the headline figures; these give the detailed ones.
+# Each prints its figure (docs/protocols.md, docs/render.md, docs/acd.md give the commands and results).
 find_package(benchmark REQUIRED)
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${BENCH_SOURCES})
