@@ -382,6 +382,14 @@ void HoldFingers(BulletWorld& w, const SimContext& ctx) {
     w.SetFingerSpeed(static_cast<int>(f), ctx.params.close.slow_close_speed);
 }
 
+// A disturbance branch starts here: `w` (fresh) takes the settled grasp, the object falls along
+// gravity_W (zero: weightless) and the fingers keep squeezing.
+void StartBranch(BulletWorld& w, const SimContext& ctx, const Settled& s, const Eigen::Vector3d& gravity_W) {
+  w.Restore(s.state);
+  w.SetObjectGravity(gravity_W);
+  HoldFingers(w, ctx);
+}
+
 // A disturbance protocol's record before it runs: its name, parameters, the contact-count
 // sampling period rounded to whole steps, and `held` until a branch says otherwise.
 ProtocolResult BeginDisturbance(const SimContext& ctx, const char* name, nlohmann::json params) {
@@ -413,9 +421,7 @@ ProtocolResult RunGravity6(const SimContext& ctx, const Settled& s, std::vector<
     Eigen::Vector3d g = Eigen::Vector3d::Zero();
     g[d / 2] = (d % 2 == 0 ? 1.0 : -1.0) * gp.gravity;
     BulletWorld w(ctx);
-    w.Restore(s.state);
-    w.SetObjectGravity(g);
-    HoldFingers(w, ctx);
+    StartBranch(w, ctx, s, g);
     PhaseResult p = RunPhase(w, ctx, s.ref, VerdictOptions(ctx, gp.hold_time, true, gp.min_time),
                              [&](double) { w.CommandPalm(s.X_WG); });
     r.sub_outcomes.push_back(std::string(names[d]) + ":" + OutcomeName(p.outcome));
@@ -436,9 +442,7 @@ ProtocolResult RunShake(const SimContext& ctx, const Settled& s, std::vector<Sim
   const ShakeParams& sp = ctx.params.shake;
   ProtocolResult r = BeginDisturbance(ctx, "shake", sp.ToJson());
   BulletWorld w(ctx);
-  w.Restore(s.state);
-  w.SetObjectGravity(Eigen::Vector3d(0, 0, -sp.gravity));
-  HoldFingers(w, ctx);
+  StartBranch(w, ctx, s, Eigen::Vector3d(0, 0, -sp.gravity));
   PhaseResult p = RunPhase(w, ctx, s.ref, VerdictOptions(ctx, sp.duration, false, 0), [&](double t) {
     Eigen::Vector3d p_G, theta;
     for (int i = 0; i < 3; ++i) {
@@ -461,9 +465,7 @@ ProtocolResult RunLift(const SimContext& ctx, const Settled& s, std::vector<SimS
   const LiftParams& lp = ctx.params.lift;
   ProtocolResult r = BeginDisturbance(ctx, "lift", lp.ToJson());
   BulletWorld w(ctx);
-  w.Restore(s.state);
-  w.SetObjectGravity(Eigen::Vector3d(0, 0, -lp.gravity));
-  HoldFingers(w, ctx);
+  StartBranch(w, ctx, s, Eigen::Vector3d(0, 0, -lp.gravity));
   auto lift_to = [&](double t) {
     const double tau = std::clamp(t / lp.lift_time, 0.0, 1.0);
     const double sjerk = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
@@ -539,8 +541,7 @@ ProtocolResult RunWrench(const SimContext& ctx, const Settled& s, double* empiri
   for (size_t k = 0; k < dirs.size(); ++k) {
     const auto& u = dirs[k];
     BulletWorld w(ctx);
-    w.Restore(s.state);
-    HoldFingers(w, ctx);
+    StartBranch(w, ctx, s, Eigen::Vector3d::Zero());
     PhaseOptions o;
     o.duration = cap / rate;
     o.slip_translation = wp.slip_translation;
@@ -587,9 +588,7 @@ Expected<double> TimeBareStepping(const SimContext& ctx, const GraspCandidate& g
   if (close.outcome != Outcome::kHeld)
     return MakeError(ErrorCode::kSimulationFailed, std::string("grasp did not close: ") + OutcomeName(close.outcome));
   BulletWorld w(ctx);
-  w.Restore(settled.state);
-  w.SetObjectGravity(Eigen::Vector3d(0, 0, -9.81));
-  HoldFingers(w, ctx);
+  StartBranch(w, ctx, settled, Eigen::Vector3d(0, 0, -9.81));
   timespec a, b;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &a);
   for (int k = 0; k < steps; ++k) {
