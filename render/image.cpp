@@ -69,10 +69,43 @@ void PngError(png_structp png, png_const_charp message) {
 }
 void PngWarning(png_structp, png_const_charp) {}
 
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the pixel loops below read RGBA8 as little-endian words");
+
+// Two pixels per step (little-endian RGBA: alpha in bytes 3 and 7 of each 8).
 bool AllOpaque(const Image& image) {
-  for (size_t i = 3; i < image.rgba.size(); i += 4)
-    if (image.rgba[i] != 255) return false;
+  const uint8_t* p = image.rgba.data();
+  const size_t n = image.rgba.size();
+  constexpr uint64_t kAlphas = 0xFF000000FF000000ull;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t two;
+    std::memcpy(&two, p + i, 8);
+    if ((two & kAlphas) != kAlphas) return false;
+  }
+  for (i += 3; i < n; i += 4)
+    if (p[i] != 255) return false;
   return true;
+}
+
+// RGBA to RGB, two pixels per step: the 24 colour bits of each pixel packed into 48 bits and
+// stored as 8 bytes, of which the next step overwrites the last 2 (hence the byte-wise tail).
+void DropAlpha(const std::vector<uint8_t>& rgba, std::vector<uint8_t>* rgb) {
+  const size_t pixels = rgba.size() / 4;
+  rgb->resize(pixels * 3);
+  const uint8_t* s = rgba.data();
+  uint8_t* d = rgb->data();
+  size_t i = 0;
+  for (; i + 3 <= pixels; i += 2) {  // pixel i + 2 exists, so 8 bytes at d + 3 i stay inside
+    uint64_t two;
+    std::memcpy(&two, s + 4 * i, 8);
+    const uint64_t packed = (two & 0xFFFFFFull) | ((two >> 8) & 0xFFFFFF000000ull);
+    std::memcpy(d + 3 * i, &packed, 8);
+  }
+  for (; i < pixels; ++i) {
+    d[3 * i] = s[4 * i];
+    d[3 * i + 1] = s[4 * i + 1];
+    d[3 * i + 2] = s[4 * i + 2];
+  }
 }
 
 }  // namespace
@@ -82,12 +115,7 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
     return MakeError(ErrorCode::kInvalidArgument, "cannot encode an empty or malformed image as PNG");
   const bool rgb = !options.keep_alpha || AllOpaque(image);
   std::vector<uint8_t> rgb_rows;
-  if (rgb) {
-    rgb_rows.resize(static_cast<size_t>(image.width) * image.height * 3);
-    for (size_t i = 0, j = 0; i < image.rgba.size(); i += 4, j += 3) {
-      rgb_rows[j] = image.rgba[i]; rgb_rows[j + 1] = image.rgba[i + 1]; rgb_rows[j + 2] = image.rgba[i + 2];
-    }
-  }
+  if (rgb) DropAlpha(image.rgba, &rgb_rows);
   std::string error;
   PngWriteState state;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, PngError, PngWarning);
@@ -263,10 +291,15 @@ Image Downsample(const Image& src, int factor) {
 void FillRect(Image* image, int x, int y, int w, int h, Rgba8 c) {
   const int x0 = std::max(0, x), y0 = std::max(0, y);
   const int x1 = std::min(image->width, x + w), y1 = std::min(image->height, y + h);
+  if (x1 <= x0 || y1 <= y0) return;
+  if (c.a == 255) {  // opaque: the first row pixel by pixel, the others copied from it
+    for (int xx = x0; xx < x1; ++xx) image->set(xx, y0, c);
+    const size_t bytes = static_cast<size_t>(x1 - x0) * 4;
+    for (int yy = y0 + 1; yy < y1; ++yy) std::memcpy(image->pixel(x0, yy), image->pixel(x0, y0), bytes);
+    return;
+  }
   for (int yy = y0; yy < y1; ++yy)
-    for (int xx = x0; xx < x1; ++xx) {
-      if (c.a == 255) image->set(xx, yy, c); else image->blend(xx, yy, c);
-    }
+    for (int xx = x0; xx < x1; ++xx) image->blend(xx, yy, c);
 }
 
 void DrawFrame(Image* image, int t, Rgba8 c) {

@@ -468,6 +468,42 @@ void BuildVertexBuffers(const TriangleMesh& mesh, double crease_angle, std::vect
   }
 }
 
+// Reverses the order of the rows (GL reads bottom to top; Image rows run top to bottom).
+void FlipRows(Image* img) {
+  const size_t stride = static_cast<size_t>(img->width) * 4;
+  std::vector<uint8_t> row(stride);
+  for (int top = 0, bottom = img->height - 1; top < bottom; ++top, --bottom) {
+    uint8_t* a = img->pixel(0, top);
+    uint8_t* b = img->pixel(0, bottom);
+    std::memcpy(row.data(), a, stride);
+    std::memcpy(a, b, stride);
+    std::memcpy(b, row.data(), stride);
+  }
+}
+
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the pixel loops below read RGBA8 as little-endian words");
+
+// Premultiplied (GL blending) to straight alpha. Opaque pixels, all of them over an opaque
+// background, are skipped two at a time.
+void UnpremultiplyAlpha(Image* img) {
+  uint8_t* p = img->rgba.data();
+  const size_t n = img->rgba.size();
+  constexpr uint64_t kAlphas = 0xFF000000FF000000ull;  // little-endian RGBA: bytes 3 and 7
+  for (size_t i = 0; i < n; i += 8) {
+    if (i + 8 <= n) {
+      uint64_t two;
+      std::memcpy(&two, p + i, 8);
+      if ((two & kAlphas) == kAlphas) continue;
+    }
+    for (size_t j = i; j < std::min(n, i + 8); j += 4) {
+      const int a = p[j + 3];
+      if (a == 255) continue;
+      for (int k = 0; k < 3; ++k)
+        p[j + k] = a == 0 ? 0 : static_cast<uint8_t>(std::min(255, (p[j + k] * 255 + a / 2) / a));
+    }
+  }
+}
+
 struct GpuMesh {
   std::weak_ptr<const TriangleMesh> owner;
   double crease_angle = 0;
@@ -896,7 +932,10 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
 
   Image out;
   try {
-    out = Image(W, H);
+    // Every pixel is written by the readback below: zeroed storage, no fill.
+    out.width = W;
+    out.height = H;
+    out.rgba.resize(static_cast<size_t>(W) * H * 4);
   } catch (const std::bad_alloc&) {
     return MakeError(ErrorCode::kRenderFailed, "out of memory for a " + std::to_string(W) + "x" + std::to_string(H) + " image");
   }
@@ -923,7 +962,6 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   // Back to front; ties keep the caller's order (stable sort).
   std::stable_sort(translucent.begin(), translucent.end(),
                    [](const Prepared& a, const Prepared& b) { return a.depth > b.depth; });
-  const BoundingSphere sphere = SceneBoundingSphere(scene);
   const std::vector<DirectionalLight> lights = scene.lights.empty() ? DefaultLights() : scene.lights;
   std::vector<Eigen::Vector3d> light_dirs_W;
   for (const auto& l : lights)
@@ -952,6 +990,9 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   }
   // Shadow pass (tile-independent).
   const bool shadows = !vertex_lit && options.shadows && !lights.empty() && !opaque.empty();
+  // The scene's sphere places the shadow map and the ground; a snapshot's backdrop needs neither.
+  const bool need_sphere = shadows || (scene.ground.enabled && !backdrop);
+  const BoundingSphere sphere = need_sphere ? SceneBoundingSphere(scene) : BoundingSphere{};
   Eigen::Matrix4d light_vp = Eigen::Matrix4d::Identity();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -997,7 +1038,6 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
 
   const Eigen::Matrix4d P = ProjectionMatrix(camera, static_cast<double>(W) / H);
   const Eigen::Matrix4d V = ViewMatrix(camera);
-  std::vector<uint8_t> tile_pixels(static_cast<size_t>(tw) * ss * th * ss * 4);
   const Eigen::Vector4d bg = scene.background;
 
   glActiveTexture(GL_TEXTURE0);
@@ -1162,25 +1202,18 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       } else {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, I.fb.msaa_fbo);
       }
-      glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(0, 0, cw * ss, ch * ss, GL_RGBA, GL_UNSIGNED_BYTE, tile_pixels.data());
-      const GLenum e = glGetError();
-      if (e != GL_NO_ERROR) return MakeError(ErrorCode::kRenderFailed, "GL error " + std::to_string(e) + " while rendering");
-      // GL rows run bottom to top: flip while copying. Un-premultiply translucent pixels. One
-      // tile without supersampling (every snapshot) goes straight into the output image.
+      // One tile without supersampling (every snapshot) is read straight into the output image.
       const bool whole = ss == 1 && cw == W && ch == H;
       Image tile_img;
       if (!whole) tile_img = Image(cw * ss, ch * ss);
       Image& dst = whole ? out : tile_img;
-      for (int y = 0; y < ch * ss; ++y)
-        std::memcpy(dst.pixel(0, y), &tile_pixels[static_cast<size_t>(ch * ss - 1 - y) * cw * ss * 4],
-                    static_cast<size_t>(cw) * ss * 4);
-      for (size_t i = 0; i < dst.rgba.size(); i += 4) {
-        const int a = dst.rgba[i + 3];
-        if (a == 255) continue;
-        for (int k = 0; k < 3; ++k)
-          dst.rgba[i + k] = a == 0 ? 0 : static_cast<uint8_t>(std::min(255, (dst.rgba[i + k] * 255 + a / 2) / a));
-      }
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadPixels(0, 0, cw * ss, ch * ss, GL_RGBA, GL_UNSIGNED_BYTE, dst.rgba.data());
+      const GLenum e = glGetError();
+      if (e != GL_NO_ERROR) return MakeError(ErrorCode::kRenderFailed, "GL error " + std::to_string(e) + " while rendering");
+      // GL rows run bottom to top: flip in place. Un-premultiply translucent pixels.
+      FlipRows(&dst);
+      UnpremultiplyAlpha(&dst);
       if (!whole) Blit(ss > 1 ? Downsample(tile_img, ss) : tile_img, tx, ty, &out);
     }
   }

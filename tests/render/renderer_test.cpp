@@ -546,6 +546,20 @@ TEST(Png, UnfilteredRowsRoundTripExactly) {
     ASSERT_TRUE(back.ok()) << back.error().ToString();
     EXPECT_TRUE(*back == *im);
   }
+  // Opaque pictures are written as RGB either way; tiny widths exercise the packing's tail.
+  for (int w : {1, 2, 3, 5}) {
+    Image small(w, 2, Rgba8{9, 8, 7, 255});
+    small.set(w - 1, 1, Rgba8{250, 1, 128, 255});
+    PngOptions rgb = po;
+    rgb.keep_alpha = false;
+    auto a = EncodePng(small, po), b = EncodePng(small, rgb);
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(*a, *b);
+    ASSERT_TRUE(WritePng(small, path, rgb).ok());
+    auto back = ReadPng(path);
+    ASSERT_TRUE(back.ok());
+    EXPECT_TRUE(*back == small) << w;
+  }
   std::filesystem::remove(path);
 }
 
