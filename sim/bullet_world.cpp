@@ -143,6 +143,21 @@ struct PretestedHullCreateFunc : btCollisionAlgorithmCreateFunc {
   }
 };
 
+// Every contact point between `object` and a link of the hand, with its collider and which side
+// of the manifold the object is: fn(const btMultiBodyLinkCollider&, btManifoldPoint&, bool).
+template <typename Fn>
+void ForEachHandPoint(btCollisionDispatcher& dispatcher, const btCollisionObject* object, Fn&& fn) {
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    btPersistentManifold* pm = dispatcher.getManifoldByIndexInternal(m);
+    const bool object_first = pm->getBody0() == object;
+    if (!object_first && pm->getBody1() != object) continue;
+    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(object_first ? pm->getBody1() : pm->getBody0());
+    if (!col) continue;
+    for (int k = 0; k < pm->getNumContacts(); ++k) fn(*col, pm->getContactPoint(k), object_first);
+  }
+}
+
 }  // namespace
 
 struct HullAlgorithmRegistration {
@@ -390,30 +405,21 @@ WorldState BulletWorld::Save() const {
   }
   s.squeeze = squeeze_;
   s.time = time_;
-  const int manifolds = dispatcher_->getNumManifolds();
-  for (int m = 0; m < manifolds; ++m) {
-    const btPersistentManifold* pm = dispatcher_->getManifoldByIndexInternal(m);
-    const bool object_first = pm->getBody0() == object_.get();
-    const btCollisionObject* other = object_first ? pm->getBody1() : pm->getBody0();
-    if (!object_first && pm->getBody1() != object_.get()) continue;
-    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(other);
-    if (!col) continue;
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      const btManifoldPoint& cp = pm->getContactPoint(k);
-      SavedContact c;
-      c.link = col->m_link;
-      c.p_on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
-      c.p_on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
-      c.impulse = cp.m_appliedImpulse;
-      c.lateral1 = cp.m_appliedImpulseLateral1;
-      c.lateral2 = cp.m_appliedImpulseLateral2;
-      c.dir1 = cp.m_lateralFrictionDir1;
-      c.dir2 = cp.m_lateralFrictionDir2;
-      c.flags = cp.m_contactPointFlags;
-      c.prev_rhs = cp.m_prevRHS;
-      s.contacts.push_back(c);
-    }
-  }
+  ForEachHandPoint(*dispatcher_, object_.get(),
+                   [&](const btMultiBodyLinkCollider& col, const btManifoldPoint& cp, bool object_first) {
+                     SavedContact c;
+                     c.link = col.m_link;
+                     c.p_on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
+                     c.p_on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
+                     c.impulse = cp.m_appliedImpulse;
+                     c.lateral1 = cp.m_appliedImpulseLateral1;
+                     c.lateral2 = cp.m_appliedImpulseLateral2;
+                     c.dir1 = cp.m_lateralFrictionDir1;
+                     c.dir2 = cp.m_lateralFrictionDir2;
+                     c.flags = cp.m_contactPointFlags;
+                     c.prev_rhs = cp.m_prevRHS;
+                     s.contacts.push_back(c);
+                   });
   return s;
 }
 
@@ -443,42 +449,32 @@ void BulletWorld::Restore(const WorldState& s) {
   // Bullet's own manifold refresh matches points within its breaking threshold).
   constexpr double kMatchDistance = 1e-3;  // m, on the object and on the link
   std::vector<char> used(s.contacts.size(), 0);
-  const int manifolds = dispatcher_->getNumManifolds();
-  for (int m = 0; m < manifolds; ++m) {
-    btPersistentManifold* pm = dispatcher_->getManifoldByIndexInternal(m);
-    const bool object_first = pm->getBody0() == object_.get();
-    const btCollisionObject* other = object_first ? pm->getBody1() : pm->getBody0();
-    if (!object_first && pm->getBody1() != object_.get()) continue;
-    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(other);
-    if (!col) continue;
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      btManifoldPoint& cp = pm->getContactPoint(k);
-      const btVector3& on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
-      const btVector3& on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
-      int best = -1;
-      double best_d = kMatchDistance;
-      for (size_t i = 0; i < s.contacts.size(); ++i) {
-        const SavedContact& c = s.contacts[i];
-        if (used[i] || c.link != col->m_link) continue;
-        const double d = std::max((c.p_on_object - on_object).length(), (c.p_on_link - on_link).length());
-        if (d < best_d) {
-          best_d = d;
-          best = static_cast<int>(i);
-        }
-      }
-      if (best >= 0) {
-        used[best] = 1;
-        const SavedContact& c = s.contacts[best];
-        cp.m_appliedImpulse = c.impulse;
-        cp.m_appliedImpulseLateral1 = c.lateral1;
-        cp.m_appliedImpulseLateral2 = c.lateral2;
-        cp.m_lateralFrictionDir1 = c.dir1;
-        cp.m_lateralFrictionDir2 = c.dir2;
-        cp.m_contactPointFlags = c.flags;
-        cp.m_prevRHS = c.prev_rhs;
-      }
-    }
-  }
+  ForEachHandPoint(*dispatcher_, object_.get(),
+                   [&](const btMultiBodyLinkCollider& col, btManifoldPoint& cp, bool object_first) {
+                     const btVector3& on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
+                     const btVector3& on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
+                     int best = -1;
+                     double best_d = kMatchDistance;
+                     for (size_t i = 0; i < s.contacts.size(); ++i) {
+                       const SavedContact& c = s.contacts[i];
+                       if (used[i] || c.link != col.m_link) continue;
+                       const double d = std::max((c.p_on_object - on_object).length(), (c.p_on_link - on_link).length());
+                       if (d < best_d) {
+                         best_d = d;
+                         best = static_cast<int>(i);
+                       }
+                     }
+                     if (best < 0) return;
+                     used[best] = 1;
+                     const SavedContact& c = s.contacts[best];
+                     cp.m_appliedImpulse = c.impulse;
+                     cp.m_appliedImpulseLateral1 = c.lateral1;
+                     cp.m_appliedImpulseLateral2 = c.lateral2;
+                     cp.m_lateralFrictionDir1 = c.dir1;
+                     cp.m_lateralFrictionDir2 = c.dir2;
+                     cp.m_contactPointFlags = c.flags;
+                     cp.m_prevRHS = c.prev_rhs;
+                   });
 }
 
 void BulletWorld::CommandPalm(const Eigen::Isometry3d& X_WG_target) {
@@ -594,30 +590,19 @@ ContactSummary BulletWorld::Contacts() const {
   s.finger_normal_force.assign(ctx_.gripper->profile.fingers.size(), 0.0);
   const double dt = ctx_.params.world.time_step;
   const double d_contact = ctx_.params.outcome.contact_distance;
-  const int manifolds = dispatcher_->getNumManifolds();
-  for (int m = 0; m < manifolds; ++m) {
-    const btPersistentManifold* pm = dispatcher_->getManifoldByIndexInternal(m);
-    const btCollisionObject* a = pm->getBody0();
-    const btCollisionObject* b = pm->getBody1();
-    const btCollisionObject* other = a == object_.get() ? b : (b == object_.get() ? a : nullptr);
-    if (!other) continue;
-    const btMultiBodyLinkCollider* col = btMultiBodyLinkCollider::upcast(other);
-    if (!col) continue;
-    const int mb = col->m_link;
-    const int model_link = mb < 0 ? ctx_.root_link : ctx_.mb_links[mb].model_link;
-    const int finger = ctx_.finger_of_model_link[model_link];
-    for (int k = 0; k < pm->getNumContacts(); ++k) {
-      const double d = pm->getContactPoint(k).getDistance();
-      if (d > d_contact) continue;
-      ++s.points;
-      if (finger >= 0) {
-        ++s.finger_points[finger];
-        s.finger_normal_force[finger] += pm->getContactPoint(k).getAppliedImpulse() / dt;
-      } else
-        ++s.palm_points;
-      if (d < s.min_distance) s.min_distance = d;
-    }
-  }
+  ForEachHandPoint(*dispatcher_, object_.get(), [&](const btMultiBodyLinkCollider& col, const btManifoldPoint& cp, bool) {
+    const double d = cp.getDistance();
+    if (d > d_contact) return;
+    const int mb = col.m_link;
+    const int finger = ctx_.finger_of_model_link[mb < 0 ? ctx_.root_link : ctx_.mb_links[mb].model_link];
+    ++s.points;
+    if (finger >= 0) {
+      ++s.finger_points[finger];
+      s.finger_normal_force[finger] += cp.getAppliedImpulse() / dt;
+    } else
+      ++s.palm_points;
+    if (d < s.min_distance) s.min_distance = d;
+  });
   return s;
 }
 
