@@ -295,6 +295,28 @@ constexpr char kProgramCacheMagic[8] = {'G', 'C', 'P', 'R', 'O', 'G', '0', '1'};
 constexpr size_t kProgramCacheHeader = 8 + 8 + 4 + 4;  // magic, key, binary format, length
 constexpr size_t kMaxProgramBinaryBytes = 64u << 20;   // a sanity bound on a cache file's payload
 
+// The CPU features llvmpipe builds for, as CPUID reports them. Mesa refuses a program binary made
+// for other features (its driver hash covers them) although GL_RENDERER reads the same, e.g. under
+// valgrind, which reports fewer: keying the file by them lets both kinds of process keep theirs
+// instead of overwriting each other's.
+std::string CpuFeatures() {
+  std::string f;
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("sse4.1")) f += "sse4.1 ";
+  if (__builtin_cpu_supports("sse4.2")) f += "sse4.2 ";
+  if (__builtin_cpu_supports("avx")) f += "avx ";
+  if (__builtin_cpu_supports("avx2")) f += "avx2 ";
+  if (__builtin_cpu_supports("fma")) f += "fma ";
+  if (__builtin_cpu_supports("f16c")) f += "f16c ";
+  if (__builtin_cpu_supports("popcnt")) f += "popcnt ";
+  if (__builtin_cpu_supports("avx512f")) f += "avx512f ";
+  if (__builtin_cpu_supports("avx512bw")) f += "avx512bw ";
+  if (__builtin_cpu_supports("avx512vl")) f += "avx512vl ";
+#endif
+  return f;
+}
+
 std::string ProgramCacheDir() {
   if (const char* d = std::getenv("GRASPCHECK_GL_CACHE"); d && *d) return std::string(d) == "off" ? "" : d;
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::string(x) + "/graspcheck/gl_programs";
@@ -730,7 +752,7 @@ struct Renderer::Impl {
     program_cache.dir = ProgramCacheDir();
     glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &program_cache.formats);
     program_cache.gl_id = GlString(GL_VENDOR) + '\n' + GlString(GL_RENDERER) + '\n' + GlString(GL_VERSION) + '\n' +
-                          GlString(GL_SHADING_LANGUAGE_VERSION);
+                          GlString(GL_SHADING_LANGUAGE_VERSION) + '\n' + CpuFeatures();
     // No program is compiled here: each one is built on first use, so a process that only draws
     // snapshots never pays for the figure path's programs (GLSL compile and link, per process).
     // Ground: one quad, scaled and placed per frame through the model matrix (unit square).
