@@ -4,8 +4,8 @@
 #include "sim/bullet_world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <time.h>
 
 #include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
@@ -518,12 +518,11 @@ Status BulletWorld::Step() {
     const double sign = ctx_.gripper->profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
     hand_->addJointTorque(finger_mb_[f], sign * squeeze_[f] * ctx_.grip_force);
   }
-  timespec t0, t1;
-  if (ctx_.time_stepping) clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  std::chrono::steady_clock::time_point t0;
+  if (ctx_.time_stepping) t0 = std::chrono::steady_clock::now();
   const int steps = world_->stepSimulation(dt, 1, dt);
   if (ctx_.time_stepping) {
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
-    ctx_.stepping_cpu_seconds += (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec);
+    ctx_.stepping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++ctx_.stepping_steps;
   }
   if (steps != 1)

@@ -56,9 +56,9 @@ class SimContext {
   std::vector<int> finger_of_model_link;        // [model links] finger moving it, -1 = palm
   Eigen::Isometry3d X_GRoot = Eigen::Isometry3d::Identity();  // root link in the palm frame
   int hull_vertices = 0;
-  // Benchmark floor: thread CPU time inside stepSimulation (only while time_stepping is set).
+  // Benchmark floor: monotonic-clock time inside stepSimulation (only while time_stepping is set).
   bool time_stepping = false;
-  mutable double stepping_cpu_seconds = 0;
+  mutable double stepping_seconds = 0;
   mutable long stepping_steps = 0;
 };
 

@@ -203,11 +203,11 @@ Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const Gripp
 
 void SetSteppingTimer(SimContext& c, bool on) {
   c.time_stepping = on;
-  c.stepping_cpu_seconds = 0;
+  c.stepping_seconds = 0;
   c.stepping_steps = 0;
 }
 
-SteppingTime GetSteppingTime(const SimContext& c) { return {c.stepping_cpu_seconds, c.stepping_steps}; }
+SteppingTime GetSteppingTime(const SimContext& c) { return {c.stepping_seconds, c.stepping_steps}; }
 
 SimContextInfo GetSimContextInfo(const SimContext& c) {
   SimContextInfo info;

@@ -69,12 +69,13 @@ std::vector<Eigen::Matrix<double, 6, 1>> WrenchDirections(int k, uint64_t seed);
 // queries, no branch rebuilds). Errors: kSimulationFailed when the grasp does not close.
 Expected<double> TimeBareStepping(const SimContext& context, const GraspCandidate& grasp, int steps);
 
-// The in-situ floor: while on, the context sums the thread CPU time spent inside Bullet's
-// stepSimulation by every trial run with it (the same steps the trial takes, nothing else).
-// Turning it on resets the sums.
+// The in-situ floor: while on, the context sums the time spent inside Bullet's stepSimulation
+// by every trial run with it (the same steps the trial takes, nothing else), on the monotonic
+// clock: a vDSO read (~30 ns here), where the thread CPU clock is a system call (~1.6 us, and
+// more while the host is slow) that would weigh on a ~100 us step. Turning it on resets the sums.
 void SetSteppingTimer(SimContext& context, bool on);
 struct SteppingTime {
-  double cpu_seconds = 0;   // thread CPU s inside stepSimulation
+  double seconds = 0;       // monotonic-clock s inside stepSimulation
   long steps = 0;
 };
 SteppingTime GetSteppingTime(const SimContext& context);

@@ -92,26 +92,28 @@ const MugSetup& Mug() {
   return m;
 }
 
-// Cost of one CLOCK_THREAD_CPUTIME_ID read (a system call here, ~1.6 us on this VM): the time
-// between two back-to-back reads, the median of many.
-double ThreadClockCost() {
-  std::vector<double> d;
-  for (int k = 0; k < 2001; ++k) {
-    const double a = ThreadCpu(), b = ThreadCpu();
-    d.push_back(b - a);
-  }
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return d[d.size() / 2];
+double Monotonic() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Host speed index: 1e8 dependent multiply-adds on one thread. This VM's host has slow spells in
+// which every row of a bench runs 1.4-1.6x slower at once, idle or not; printing this beside
+// the figures tells such a run apart.
+double ReferenceLoopSeconds() {
+  const double t0 = ThreadCpu();
+  volatile double x = 1.0;
+  for (long i = 0; i < 100000000; ++i) x = x * 1.0000001 + 1e-9;
+  return ThreadCpu() - t0;
 }
 
 // Trials/s for close + gravity6 + shake, with the floor and overhead as counters.
-// Two passes over the same trials. The timed pass has no per-step clock: it is what a run
-// costs. The floor pass reads the thread clock around every stepSimulation call (the same
-// worlds and steps, so the same work inside Bullet) and subtracts one clock read per step
-// (each interval holds about one read's latency). Two clock reads per step are ~3 % of a
-// step, so timing the trials and the floor in one pass had charged the clock to the harness.
-// The overhead is everything outside stepSimulation: world builds, restores, contact queries,
-// verdicts, records.
+// Two passes over the same trials. The timed pass reads the thread CPU clock around each trial
+// only: trials/s is what a run costs. The floor pass runs the same trials in the same order with
+// the monotonic clock (a vDSO read, ~30 ns) around each trial and each stepSimulation call: the
+// overhead is the ratio of the two sums, i.e. everything outside stepSimulation (world builds,
+// restores, contact queries, verdicts, records), and the floor's trials/s is the timed rate times
+// that ratio. (The thread CPU clock is a system call here, 1.5-1.9 us: around every step it had
+// weighed ~3 % on the trials, more while the host was slow.)
 // Argument: the piece cap (0 = the default CollisionShapeParams); the grasps are the same.
 void BM_MugStandardTrial(benchmark::State& state) {
   const MugSetup& m = Mug();
@@ -153,24 +155,30 @@ void BM_MugStandardTrial(benchmark::State& state) {
   }
   // Floor pass: the same trials in the same order.
   SetSteppingTimer(**ctx, true);
-  for (long k = 0; k < trials; ++k) benchmark::DoNotOptimize(RunTrial(**ctx, m.grasps[k % m.grasps.size()], StandardProtocols()));
+  double harness_wall = 0;
+  for (long k = 0; k < trials; ++k) {
+    const double t0 = Monotonic();
+    benchmark::DoNotOptimize(RunTrial(**ctx, m.grasps[k % m.grasps.size()], StandardProtocols()));
+    harness_wall += Monotonic() - t0;
+  }
   const SteppingTime stepping = GetSteppingTime(**ctx);
   SetSteppingTimer(**ctx, false);
-  const double clock_cost = ThreadClockCost();
-  const double floor = stepping.cpu_seconds - clock_cost * static_cast<double>(stepping.steps);
-  state.counters["trials_per_s"] = trials / harness;
+  const double ratio = harness_wall / stepping.seconds;  // harness time over time inside stepSimulation
+  const double rate = trials / harness, floor_rate = rate * ratio;
+  const double reference = ReferenceLoopSeconds();
+  state.counters["trials_per_s"] = rate;
   state.counters["steps_per_trial"] = double(steps) / trials;
   state.counters["us_per_step"] = 1e6 * harness / steps;
-  state.counters["floor_trials_per_s"] = trials / floor;
-  state.counters["overhead_pct"] = 100.0 * (harness / floor - 1.0);
+  state.counters["floor_trials_per_s"] = floor_rate;
+  state.counters["overhead_pct"] = 100.0 * (ratio - 1.0);
   state.counters["pieces"] = object.shape.pieces.size();
   state.counters["held_all"] = double(held_all) / trials;
+  state.counters["reference_loop_ms"] = 1e3 * reference;
   std::printf("mug close+gravity6+shake: %.1f trials/s (%.0f steps/trial, %.0f us/step); bare Bullet floor "
-              "%.1f trials/s (%.0f us/step inside stepSimulation, less %.2f us per clock read); harness overhead "
-              "%+.1f %% (%ld trials, %zu grasps)\n",
-              trials / harness, double(steps) / trials, 1e6 * harness / steps, trials / floor,
-              1e6 * floor / std::max(1L, stepping.steps), 1e6 * clock_cost, 100.0 * (harness / floor - 1.0), trials,
-              m.grasps.size());
+              "%.1f trials/s (%.0f us/step inside stepSimulation); harness overhead %+.1f %% (%ld trials, %zu "
+              "grasps; host reference loop %.0f ms)\n",
+              rate, double(steps) / trials, 1e6 * harness / steps, floor_rate, 1e6 * harness / steps / ratio,
+              100.0 * (ratio - 1.0), trials, m.grasps.size(), 1e3 * reference);
   std::printf("  steps per trial by protocol:");
   for (const auto& [name, n] : protocol_steps) std::printf(" %s %.0f", name.c_str(), double(n) / trials);
   std::printf(" (%zu pieces, %d hull vertices, added volume %.1f %%; held in all %ld of %ld)\n",
