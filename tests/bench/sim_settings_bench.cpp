@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/strings.h"
 #include "validation/validate_run.h"
 #include "validation/verdict_set.h"
 
@@ -71,17 +72,6 @@ double ProcessCpu() {
   return ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
 }
 
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  size_t a = 0;
-  while (a <= s.size()) {
-    const size_t b = std::min(s.find(',', a), s.size());
-    if (b > a) out.push_back(s.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 struct RunResult {
   std::vector<std::vector<graspcheck::TrialRecord>> records;  // per case
   double cpu_s = 0;
@@ -111,7 +101,7 @@ int main(int argc, char** argv) {
     const std::string v = argv[++i];
     if (k == "--grasps") grasps = std::max(1, std::atoi(v.c_str()));
     else if (k == "--jobs") jobs = std::max(1, std::atoi(v.c_str()));
-    else if (k == "--variants") names = Split(v);
+    else if (k == "--variants") names = graspcheck::SplitList(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;

@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include "planner/file_io.h"
+#include "planner/strings.h"
 #include "render/snapshots.h"
 #include "sim/simulate.h"
 #include "validation/cli/command.h"
@@ -25,15 +25,6 @@ constexpr const char* kUsage =
     "object frame (docs/grasps_format.md), which then needs --object and --gripper.\n"
     "Default protocols: close,gravity6,shake. Default grasps: every candidate that passed the\n"
     "planner's geometric filters (--all: every candidate).\n";
-
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 int RunValidate(const std::vector<std::string>& argv) {
   // Snapshots render in the worker that ran the trial (see docs/suite.md, LP_NUM_THREADS).
@@ -71,7 +62,7 @@ int RunValidate(const std::vector<std::string>& argv) {
   const int jobs = static_cast<int>(args.GetInt("jobs", 1));
   if (!args.ok()) return Fail(kExitUsage, args.error());
   if (jobs < 1) return Fail(kExitUsage, "--jobs must be >= 1");
-  std::vector<std::string> protocols = args.Has("protocols") ? Split(args.Get("protocols")) : StandardProtocols();
+  std::vector<std::string> protocols = args.Has("protocols") ? SplitList(args.Get("protocols")) : StandardProtocols();
   if (auto st = CheckProtocols(protocols); !st.ok()) return Fail(kExitUsage, st.error().message);
 
   std::vector<std::string> notes;
