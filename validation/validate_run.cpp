@@ -191,14 +191,43 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
     }
   };
 
+  struct Finished {
+    int index;
+    TrialRecord record;
+    std::vector<SimState> states;
+    bool ran = false;  // RunTrial returned (a trial that threw gets no after_trial)
+  };
+  const size_t batch = static_cast<size_t>(std::max(1, opt.after_trial_batch));
+  // Snapshots (after_trial) for a worker's finished trials, then their records to the writer.
+  auto hand_over = [&](std::vector<Finished>* finished) {
+    for (Finished& f : *finished) {
+      if (!opt.after_trial || !f.ran) continue;
+      try {
+        opt.after_trial(&f.record, f.states);
+      } catch (const std::exception& e) {
+        f.record.snapshot_error = std::string("snapshot failed: ") + e.what();
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    for (Finished& f : *finished) {
+      records[f.index] = std::move(f.record);
+      done[f.index] = 1;
+    }
+    finished->clear();
+    flush();
+    cv.notify_all();
+  };
+
   auto worker = [&](std::shared_ptr<SimContext> ctx) {
+    std::vector<Finished> finished;
     for (;;) {
       const size_t k = next.fetch_add(1);
-      if (k >= todo.size()) return;
+      if (k >= todo.size()) break;
       const int i = todo[k];
       const GraspCandidate& g = job.grasps[i];
       TrialRecord rec;
       std::vector<SimState> states;
+      bool ran = false;
       try {
         if (!ctx) {
           auto made = MakeSimContext(job.gripper, job.object, job.params);
@@ -207,23 +236,16 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
         }
         rec = RunTrial(*ctx, g, job.protocols, &states);
         rec.states = states;
-        if (opt.after_trial) {
-          try {
-            opt.after_trial(&rec, states);
-          } catch (const std::exception& e) {
-            rec.snapshot_error = std::string("snapshot failed: ") + e.what();
-          }
-        }
+        ran = true;
       } catch (const std::exception& e) {
         rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
+        states.clear();
         ctx.reset();  // rebuild: the world may be in any state
       }
-      std::lock_guard<std::mutex> lock(mutex);
-      records[i] = std::move(rec);
-      done[i] = 1;
-      flush();
-      cv.notify_all();
+      finished.push_back({i, std::move(rec), std::move(states), ran});
+      if (finished.size() >= batch) hand_over(&finished);
     }
+    if (!finished.empty()) hand_over(&finished);
   };
 
   const int jobs = std::max(1, std::min<int>(opt.jobs, std::max<int>(1, static_cast<int>(todo.size()))));

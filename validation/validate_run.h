@@ -36,6 +36,11 @@ struct ValidateOptions {
   // Called on the worker thread after each trial (e.g. to render snapshots); may fill
   // record->snapshots / snapshot_error. Never ends the run.
   std::function<void(TrialRecord* record, const std::vector<SimState>& states)> after_trial;
+  // Trials a worker runs before it calls after_trial on them, one after another, and hands
+  // their records over: rendering a batch of snapshots in a row keeps the simulator's and the
+  // renderer's caches warm instead of alternating them. A record reaches trials.jsonl after its
+  // batch, so an interrupted run may rerun up to after_trial_batch - 1 finished trials per worker.
+  int after_trial_batch = 1;
   // Progress: (done, total) after each record is written, from the writing thread.
   std::function<void(int done, int total)> progress;
 };

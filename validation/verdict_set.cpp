@@ -16,31 +16,39 @@ const std::vector<std::string>& VerdictSetObjects() {
   return names;
 }
 
+Expected<VerdictSetCase> BundledVerdictCase(const std::string& source_dir, const std::string& gripper,
+                                            const std::string& object, int grasps) {
+  Scene scene = SceneFromMesh(source_dir + "/assets/objects/" + object + ".obj");
+  scene.gripper = gripper;
+  auto problem = MakePlanningProblem(scene, LoadOptions{});
+  if (!problem) return problem.error();
+  PlanParams pp;
+  pp.candidates = 80;
+  PlanResult plan = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, pp);
+  VerdictSetCase c;
+  c.gripper = gripper;
+  c.object = object;
+  c.job.gripper = problem->gripper;
+  c.job.object.name = object;
+  c.job.object.mass = problem->object_mass;
+  c.job.object.rho = problem->rho;
+  c.job.object_O = problem->object_O;
+  auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
+  auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
+  if (!shape) return shape.error();
+  c.job.object.shape = *shape;
+  for (const auto& g : plan.candidates)
+    if (g.filters.geometric_ok() && static_cast<int>(c.job.grasps.size()) < grasps) c.job.grasps.push_back(g);
+  return c;
+}
+
 Expected<std::vector<VerdictSetCase>> BundledVerdictSet(const std::string& source_dir, int grasps_per_pair) {
   std::vector<VerdictSetCase> cases;
   for (const char* gripper : {"parallel_jaw", "three_contact"})
     for (const std::string& name : VerdictSetObjects()) {
-      Scene scene = SceneFromMesh(source_dir + "/assets/objects/" + name + ".obj");
-      scene.gripper = gripper;
-      auto problem = MakePlanningProblem(scene, LoadOptions{});
-      if (!problem) return problem.error();
-      PlanParams pp;
-      pp.candidates = 80;
-      PlanResult plan = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, pp);
-      VerdictSetCase c;
-      c.gripper = gripper;
-      c.object = name;
-      c.job.gripper = problem->gripper;
-      c.job.object.name = name;
-      c.job.object.mass = problem->object_mass;
-      c.job.object.rho = problem->rho;
-      auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-      auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
-      if (!shape) return shape.error();
-      c.job.object.shape = *shape;
-      for (const auto& g : plan.candidates)
-        if (g.filters.geometric_ok() && static_cast<int>(c.job.grasps.size()) < grasps_per_pair) c.job.grasps.push_back(g);
-      cases.push_back(std::move(c));
+      auto c = BundledVerdictCase(source_dir, gripper, name, grasps_per_pair);
+      if (!c) return c.error();
+      cases.push_back(std::move(*c));
     }
   return cases;
 }

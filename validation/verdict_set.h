@@ -26,6 +26,9 @@ const std::vector<std::string>& VerdictSetObjects();
 // filter-passing candidates; the collision shape is the loop's default decomposition (one hull
 // when it fails). `source_dir` is the repository root (assets/ under it).
 Expected<std::vector<VerdictSetCase>> BundledVerdictSet(const std::string& source_dir, int grasps_per_pair);
+// One pair of the set, planned the same way.
+Expected<VerdictSetCase> BundledVerdictCase(const std::string& source_dir, const std::string& gripper,
+                                            const std::string& object, int grasps);
 
 // Per-protocol verdicts of two runs of the same trials. A verdict is compared where both runs
 // produced one: a protocol not run (close failed) is the close verdict's consequence, and

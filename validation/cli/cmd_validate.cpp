@@ -26,6 +26,9 @@ constexpr const char* kUsage =
     "Default protocols: close,gravity6,shake. Default grasps: every candidate that passed the\n"
     "planner's geometric filters (--all: every candidate).\n";
 
+// Trials simulated before their snapshots are drawn in a row (ValidateOptions::after_trial_batch).
+constexpr int kSnapshotBatch = 8;
+
 int RunValidate(const std::vector<std::string>& argv) {
   // Snapshots render in the worker that ran the trial (see docs/suite.md, LP_NUM_THREADS).
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
@@ -85,6 +88,7 @@ int RunValidate(const std::vector<std::string>& argv) {
       std::fprintf(stderr, "graspcheck: warning: snapshots off: %s\n", scene.error().ToString().c_str());
     } else {
       shots = std::make_shared<SnapshotScene>(std::move(*scene));
+      opt.after_trial_batch = kSnapshotBatch;
       opt.after_trial = [shots, out](TrialRecord* rec, const std::vector<SimState>& states) {
         std::vector<SnapshotFrame> frames;
         for (const auto& s : states) frames.push_back({s.label, s.X_WO, s.X_WL, s.outcome});
