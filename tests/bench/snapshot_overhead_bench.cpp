@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/strings.h"
+
 extern char** environ;
 
 namespace {
@@ -67,17 +69,6 @@ double Median(std::vector<double> v) {
   return n == 0 ? 0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  size_t a = 0;
-  while (a <= s.size()) {
-    const size_t b = std::min(s.find(',', a), s.size());
-    if (b > a) out.push_back(s.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -114,7 +105,7 @@ int main(int argc, char** argv) {
               "wall_on_s", "cpu_ovh%", "wall_ovh%");
   double sum_off = 0, sum_on = 0, sum_woff = 0, sum_won = 0;
   int failures = 0;
-  for (const auto& object : Split(objects)) {
+  for (const auto& object : graspcheck::SplitList(objects)) {
     const fs::path dir = work / object;
     const std::string plan_out = (dir / "plan").string();
     fs::create_directories(dir);
