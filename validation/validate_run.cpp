@@ -193,9 +193,8 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
 
   struct Finished {
     int index;
-    TrialRecord record;
-    std::vector<SimState> states;
-    bool ran = false;  // RunTrial returned (a trial that threw gets no after_trial)
+    TrialRecord record;  // with its states (cleared when written, unless keep_states)
+    bool ran = false;    // RunTrial returned (a trial that threw gets no after_trial)
   };
   const size_t batch = static_cast<size_t>(std::max(1, opt.after_trial_batch));
   // Snapshots (after_trial) for a worker's finished trials, then their records to the writer.
@@ -203,7 +202,7 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
     for (Finished& f : *finished) {
       if (!opt.after_trial || !f.ran) continue;
       try {
-        opt.after_trial(&f.record, f.states);
+        opt.after_trial(&f.record, f.record.states);
       } catch (const std::exception& e) {
         f.record.snapshot_error = std::string("snapshot failed: ") + e.what();
       }
@@ -226,7 +225,6 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
       const int i = todo[k];
       const GraspCandidate& g = job.grasps[i];
       TrialRecord rec;
-      std::vector<SimState> states;
       bool ran = false;
       try {
         if (!ctx) {
@@ -234,15 +232,15 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
           if (!made) throw std::runtime_error(made.error().ToString());
           ctx = *made;
         }
+        std::vector<SimState> states;
         rec = RunTrial(*ctx, g, job.protocols, &states);
-        rec.states = states;
+        rec.states = std::move(states);
         ran = true;
       } catch (const std::exception& e) {
         rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
-        states.clear();
         ctx.reset();  // rebuild: the world may be in any state
       }
-      finished.push_back({i, std::move(rec), std::move(states), ran});
+      finished.push_back({i, std::move(rec), ran});
       if (finished.size() >= batch) hand_over(&finished);
     }
     if (!finished.empty()) hand_over(&finished);
