@@ -77,16 +77,23 @@ BenchScene& Bench() {
   return s;
 }
 
-SnapshotFrame Frame(int i) {
-  const BenchScene& b = Bench();
-  // The hand above the mug, turning a little each frame (as different trials would).
+// Frame i of a bench scene: the open hand `height` above the world origin, pointing down and
+// turning a little each frame (as different trials would); every third frame has `other` as its
+// outcome, the rest "held".
+SnapshotFrame TurningHandFrame(const GripperModel& gripper, const Eigen::Isometry3d& X_WO, double height, int i,
+                               const char* other) {
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
   X_WG.linear() = (Eigen::AngleAxisd(0.05 * (i % 20), Eigen::Vector3d::UnitZ()) *
                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
-  X_WG.translation() = Eigen::Vector3d(0, 0, 0.2);
+  X_WG.translation() = Eigen::Vector3d(0, 0, height);
+  return MakeSnapshotFrame("close", X_WO, gripper, X_WG, OpenConfiguration(gripper), i % 3 ? "held" : other);
+}
+
+SnapshotFrame Frame(int i) {
+  const BenchScene& b = Bench();
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.translation() = Eigen::Vector3d(0, 0, -ComputeAabb(*b.snapshot->object_O).min.z());
-  return MakeSnapshotFrame("close", X_WO, *b.gripper, X_WG, OpenConfiguration(*b.gripper), i % 3 ? "held" : "slipped");
+  return TurningHandFrame(*b.gripper, X_WO, 0.2, i, "slipped");
 }
 
 double ThreadCpuSeconds() {
@@ -175,13 +182,7 @@ ValidateScene& Validate() {
   return v;
 }
 SnapshotFrame ValidateFrame(int i) {
-  const ValidateScene& v = Validate();
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-  X_WG.linear() = (Eigen::AngleAxisd(0.05 * (i % 20), Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())).toRotationMatrix();
-  X_WG.translation() = Eigen::Vector3d(0, 0, 0.15);
-  return MakeSnapshotFrame("close", Eigen::Isometry3d::Identity(), *v.gripper, X_WG, OpenConfiguration(*v.gripper),
-                           i % 3 ? "held" : "dropped");
+  return TurningHandFrame(*Validate().gripper, Eigen::Isometry3d::Identity(), 0.15, i, "dropped");
 }
 void BM_ValidateSnapshot(benchmark::State& state) {
   SnapshotScene scene = *Validate().scene;
