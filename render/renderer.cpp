@@ -203,6 +203,32 @@ Eigen::Matrix4d FlattenOntoGround(const Eigen::Vector3d& L, double h) {
   return S;
 }
 
+// Convex hull of 2-D points, counter-clockwise, without collinear points (Andrew's monotone
+// chain); fewer than 3 points when they are all collinear. Reorders *points.
+std::vector<Eigen::Vector2d> ConvexPolygon(std::vector<Eigen::Vector2d>* points) {
+  std::vector<Eigen::Vector2d>& p = *points;
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return {};
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);  // the last point is the first again
+  return hull;
+}
+
 // Variant bits of the scene shader.
 constexpr int kVariantUnlit = 1, kVariantGround = 2, kVariantShadows = 4, kVariantSoft = 8;
 constexpr int kVariantLightsShift = 4;  // bits 4..6: the number of lights, 0..4
@@ -533,12 +559,10 @@ struct GpuMesh {
   GLsizei index_count = 0;
   Aabb bounds_M;
   bool closed = false;  // back faces of a closed mesh are never visible: cull them
-  // Projected-shadow caster: the mesh's convex hull (closed, a few hundred triangles), made on
-  // first use; when the hull fails (flat mesh), the mesh itself.
+  // Projected-shadow caster: the vertices of the mesh's convex hull (M), found on first use;
+  // when the hull fails (a flat mesh), all of the mesh's vertices.
   bool caster_ready = false;
-  GLuint caster_vao = 0, caster_vbo = 0, caster_ibo = 0;
-  GLsizei caster_index_count = 0;
-  bool caster_closed = false;
+  std::vector<Eigen::Vector3d> caster_points_M;
 };
 
 struct Framebuffers {
@@ -613,6 +637,9 @@ struct Renderer::Impl {
   GLuint disc_vao = 0, disc_vbo = 0;  // unit disc in rings (per-vertex fade), for per-vertex lighting
   GLsizei disc_vertices = 0;
   GLuint shadow_fbo = 0, shadow_tex = 0;
+  GLuint flat_shadow_vao = 0, flat_shadow_vbo = 0;  // projected shadows, rebuilt per frame (W)
+  std::vector<float> flat_shadow_vertices;
+  std::vector<Eigen::Vector2d> flat_points;
   int shadow_size = 0;
   int max_samples = 1;
   int max_renderbuffer = 2048;
@@ -631,6 +658,8 @@ struct Renderer::Impl {
     if (ground_vao) glDeleteVertexArrays(1, &ground_vao);
     if (disc_vbo) glDeleteBuffers(1, &disc_vbo);
     if (disc_vao) glDeleteVertexArrays(1, &disc_vao);
+    if (flat_shadow_vbo) glDeleteBuffers(1, &flat_shadow_vbo);
+    if (flat_shadow_vao) glDeleteVertexArrays(1, &flat_shadow_vao);
     for (auto& [bits, p] : programs) glDeleteProgram(p.id);
     if (shadow_program) glDeleteProgram(shadow_program);
     OSMesaDestroyContext(ctx);
@@ -669,49 +698,19 @@ struct Renderer::Impl {
     if (m->ibo) glDeleteBuffers(1, &m->ibo);
     if (m->vao) glDeleteVertexArrays(1, &m->vao);
     m->vbo = m->ibo = m->vao = 0;
-    if (m->caster_vbo) glDeleteBuffers(1, &m->caster_vbo);
-    if (m->caster_ibo) glDeleteBuffers(1, &m->caster_ibo);
-    if (m->caster_vao) glDeleteVertexArrays(1, &m->caster_vao);
-    m->caster_vbo = m->caster_ibo = m->caster_vao = 0;
     m->caster_ready = false;
+    m->caster_points_M.clear();
   }
 
-  // Binds the shadow caster of g (its convex hull), building it on first use. Returns the
-  // index count; *closed tells whether back faces may be culled.
-  GLsizei BindCaster(GpuMesh* g, const TriangleMesh& mesh, bool* closed) {
+  // The points whose flattened 2-D hull is g's projected shadow: its convex hull's vertices
+  // (tens to hundreds where the display mesh may have tens of thousands), found on first use.
+  const std::vector<Eigen::Vector3d>& CasterPoints(GpuMesh* g, const TriangleMesh& mesh) {
     if (!g->caster_ready) {
       g->caster_ready = true;
       auto hull = ComputeConvexHull(mesh.vertices);
-      if (hull) {
-        std::vector<float> v;
-        v.reserve(hull->vertices.size() * 6);
-        for (const auto& p : hull->vertices)
-          v.insert(v.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()), 0, 0, 1});
-        std::vector<uint32_t> idx;
-        idx.reserve(hull->triangles.size() * 3);
-        for (const auto& t : hull->triangles)
-          for (int k = 0; k < 3; ++k) idx.push_back(static_cast<uint32_t>(t[k]));
-        glGenVertexArrays(1, &g->caster_vao);
-        glBindVertexArray(g->caster_vao);
-        glGenBuffers(1, &g->caster_vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, g->caster_vbo);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
-        glGenBuffers(1, &g->caster_ibo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->caster_ibo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
-        SetAttribs();
-        g->caster_index_count = static_cast<GLsizei>(idx.size());
-        g->caster_closed = true;
-      }
+      g->caster_points_M = hull ? hull->vertices : mesh.vertices;
     }
-    if (g->caster_vao) {
-      glBindVertexArray(g->caster_vao);
-      *closed = g->caster_closed;
-      return g->caster_index_count;
-    }
-    glBindVertexArray(g->vao);
-    *closed = g->closed;
-    return g->index_count;
+    return g->caster_points_M;
   }
 
   void ReleaseFramebuffers() {
@@ -1108,30 +1107,44 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     return Ok{};
   };
 
-  // Projected shadows: every caster (its convex hull: a few hundred triangles where the display
-  // mesh may have tens of thousands, at the price of filling holes such as a mug handle's in the
-  // shadow) flattened onto the ground along the key light, with the current program and material. All lie in one plane, so GL_LESS lets the first layer at a
-  // pixel through and rejects the rest before shading. A closed mesh's shadow is the shadow of
-  // its light-facing triangles alone, and those keep their winding seen from above: cull the rest.
+  // Projected shadows: every caster's convex hull flattened onto the ground along the key light
+  // (FlattenOntoGround), at the price of filling holes such as a mug handle's in the shadow. The
+  // flattened hull covers a convex polygon, the 2-D hull of its flattened vertices, so each
+  // caster's shadow is drawn as that polygon's triangle fan: a few dozen triangles where the
+  // flattened hull had hundreds, all casters in one draw with the current program and material.
+  // They lie in one plane, so GL_LESS lets the first layer at a pixel through and rejects the
+  // rest before shading: overlapping shadows do not darken twice.
   auto draw_flattened_casters = [&]() {
     const Eigen::Matrix4d S = FlattenOntoGround(light_dirs_W[0], scene.ground.z);
-    const bool eye_above = eye_W.z() > scene.ground.z;
-    glDepthFunc(GL_LESS);
+    const float z = static_cast<float>(scene.ground.z);
+    std::vector<float>& v = I.flat_shadow_vertices;
+    v.clear();
     for (const auto& p : opaque) {
       if (!p.item->material.cast_shadow) continue;
-      bool closed = false;
-      const GLsizei count = I.BindCaster(const_cast<GpuMesh*>(p.gpu), *p.item->mesh, &closed);
-      if (closed) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(((p.item->X_WM.linear().determinant() > 0) == eye_above) ? GL_BACK : GL_FRONT);
-      } else {
-        glDisable(GL_CULL_FACE);
-      }
-      I.SetMatrix4("u_model", S * p.item->X_WM.matrix());
-      glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+      const std::vector<Eigen::Vector3d>& points_M = I.CasterPoints(const_cast<GpuMesh*>(p.gpu), *p.item->mesh);
+      const Eigen::Matrix4d SX = S * p.item->X_WM.matrix();
+      I.flat_points.clear();
+      for (const auto& q_M : points_M) I.flat_points.push_back((SX * q_M.homogeneous()).head<2>());
+      const std::vector<Eigen::Vector2d> polygon = ConvexPolygon(&I.flat_points);
+      for (size_t i = 1; i + 1 < polygon.size(); ++i)
+        for (const Eigen::Vector2d* c : {&polygon[0], &polygon[i], &polygon[i + 1]})
+          v.insert(v.end(), {static_cast<float>(c->x()), static_cast<float>(c->y()), z, 0, 0, 1});
     }
+    if (v.empty()) return;
+    if (!I.flat_shadow_vao) {
+      glGenVertexArrays(1, &I.flat_shadow_vao);
+      glBindVertexArray(I.flat_shadow_vao);
+      glGenBuffers(1, &I.flat_shadow_vbo);
+      glBindBuffer(GL_ARRAY_BUFFER, I.flat_shadow_vbo);
+      I.SetAttribs();
+    }
+    glBindVertexArray(I.flat_shadow_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, I.flat_shadow_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    I.SetMatrix4("u_model", Eigen::Matrix4d::Identity());
     glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
+    glDepthFunc(GL_LESS);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(v.size() / 6));
   };
 
   for (int ty = 0; ty < H; ty += th) {
