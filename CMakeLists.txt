@@ -23,6 +23,7 @@ find_package(PkgConfig REQUIRED)
 # bullet-float64 brings -DBT_USE_DOUBLE_PRECISION; find_package(Bullet) would give the float build.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config ccache
   libbullet-dev libbullet-extras-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
-  libassimp-dev liburdfdom-dev libosmesa6-dev libqhull-dev libpng-dev libstb-dev
+  libassimp-dev liburdfdom-dev libosmesa6-dev libqhull-dev libpng-dev libdeflate-dev libstb-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev fonts-dejavu-core
 )
 if [ "${GRASPCHECK_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi

@@ -1,5 +1,6 @@
 #include "render/image.h"
 
+#include <libdeflate.h>
 #include <png.h>
 #include <zlib.h>
 
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -89,11 +91,8 @@ bool AllOpaque(const Image& image) {
 
 // RGBA to RGB, two pixels per step: the 24 colour bits of each pixel packed into 48 bits and
 // stored as 8 bytes, of which the next step overwrites the last 2 (hence the byte-wise tail).
-void DropAlpha(const std::vector<uint8_t>& rgba, std::vector<uint8_t>* rgb) {
-  const size_t pixels = rgba.size() / 4;
-  rgb->resize(pixels * 3);
-  const uint8_t* s = rgba.data();
-  uint8_t* d = rgb->data();
+// d has room for 3 * pixels bytes.
+void DropAlpha(const uint8_t* s, size_t pixels, uint8_t* d) {
   size_t i = 0;
   for (; i + 3 <= pixels; i += 2) {  // pixel i + 2 exists, so 8 bytes at d + 3 i stay inside
     uint64_t two;
@@ -107,6 +106,45 @@ void DropAlpha(const std::vector<uint8_t>& rgba, std::vector<uint8_t>* rgb) {
     d[3 * i + 2] = s[4 * i + 2];
   }
 }
+void DropAlpha(const std::vector<uint8_t>& rgba, std::vector<uint8_t>* rgb) {
+  rgb->resize(rgba.size() / 4 * 3);
+  DropAlpha(rgba.data(), rgba.size() / 4, rgb->data());
+}
+
+// libdeflate's compressor for one level, kept per thread (it holds ~0.5 MB of tables).
+libdeflate_compressor* ThreadCompressor(int level) {
+  struct Deleter {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+  };
+  thread_local std::unique_ptr<libdeflate_compressor, Deleter> compressor;
+  thread_local int compressor_level = -1;
+  if (!compressor || compressor_level != level) {
+    compressor.reset(libdeflate_alloc_compressor(level));
+    compressor_level = compressor ? level : -1;
+  }
+  return compressor.get();
+}
+
+// The zlib stream of an image's unfiltered scanlines (filter byte 0, then the row's bytes) in
+// `rgb` (RGB rows) or else RGBA rows; empty when libdeflate fails.
+std::string DeflateRows(const Image& image, bool rgb, int level) {
+  libdeflate_compressor* c = ThreadCompressor(std::clamp(level, 1, 12));
+  if (!c) return {};
+  const size_t channels = rgb ? 3 : 4, stride = 1 + channels * static_cast<size_t>(image.width);
+  thread_local std::vector<uint8_t> rows;
+  rows.resize(stride * static_cast<size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    uint8_t* row = rows.data() + stride * static_cast<size_t>(y);
+    row[0] = 0;  // filter type None
+    const uint8_t* src = image.rgba.data() + 4 * static_cast<size_t>(image.width) * static_cast<size_t>(y);
+    if (rgb) DropAlpha(src, static_cast<size_t>(image.width), row + 1);
+    else std::memcpy(row + 1, src, channels * static_cast<size_t>(image.width));
+  }
+  std::string out(libdeflate_zlib_compress_bound(c, rows.size()), '\0');
+  const size_t n = libdeflate_zlib_compress(c, rows.data(), rows.size(), out.data(), out.size());
+  out.resize(n);
+  return out;
+}
 
 }  // namespace
 
@@ -114,8 +152,14 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
   if (image.empty() || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4)
     return MakeError(ErrorCode::kInvalidArgument, "cannot encode an empty or malformed image as PNG");
   const bool rgb = !options.keep_alpha || AllOpaque(image);
+  const bool own_deflate = options.libdeflate && options.no_filter;
+  std::string idat;
+  if (own_deflate) {
+    idat = DeflateRows(image, rgb, options.compression_level);
+    if (idat.empty()) return MakeError(ErrorCode::kRenderFailed, "libdeflate could not compress the image");
+  }
   std::vector<uint8_t> rgb_rows;
-  if (rgb) DropAlpha(image.rgba, &rgb_rows);
+  if (rgb && !own_deflate) DropAlpha(image.rgba, &rgb_rows);
   std::string error;
   PngWriteState state;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, PngError, PngWarning);
@@ -142,6 +186,15 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
     png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
   }
   png_write_info(png, info);
+  if (own_deflate) {
+    // libpng frames the stream as a chunk (length, type, CRC); it counts only IDATs of its own
+    // making, so png_write_end would refuse: the IEND chunk is written the same way.
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), reinterpret_cast<png_const_bytep>(idat.data()),
+                    idat.size());
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+    png_destroy_write_struct(&png, &info);
+    return std::move(state.bytes);
+  }
   const size_t stride = static_cast<size_t>(image.width) * (rgb ? 3 : 4);
   for (int y = 0; y < image.height; ++y)
     rows[y] = const_cast<png_bytep>((rgb ? rgb_rows.data() : image.rgba.data()) + stride * y);

@@ -42,6 +42,11 @@ struct PngOptions {
   // 240x180 validate snapshot where SUB took 0.24 ms and 6.2 kB.
   bool no_filter = false;
   bool rle = false;            // zlib's Z_RLE strategy (runs only): faster, for flat-shaded pictures
+  // With no_filter: the rows are compressed by libdeflate (level compression_level, 1..12) rather
+  // than by zlib inside libpng, and libpng writes them as one IDAT chunk (libpng still writes the
+  // signature, IHDR, pHYs and every chunk's CRC). On the 69 snapshots of a 60-grasp mug validate,
+  // level 1: 238 us and 5.5 kB per picture, where zlib level 1 took 365 us and 6.3 kB.
+  bool libdeflate = false;
   bool keep_alpha = true;      // false, or every pixel opaque: written as RGB (smaller)
   // WritePng: true flushes the file to disk (fsync) before renaming it into place; false only
   // renames (still never a torn file, but may be lost in a power cut). Snapshots use false:

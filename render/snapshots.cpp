@@ -122,6 +122,7 @@ Expected<std::vector<std::string>> RenderTrialSnapshots(const SnapshotScene& sce
   po.compression_level = scene.params.png_compression;
   po.no_filter = true;  // fastest and, for these flat pictures, smallest (PngOptions::no_filter)
   po.keep_alpha = false;  // opaque pictures (RenderSnapshot draws over an opaque backdrop): RGB
+  po.libdeflate = true;  // PngOptions::libdeflate: ~1.5x faster than zlib at level 1, and smaller
   po.durable = false;  // still atomic (rename); an fsync per picture would cost more than drawing it
   for (size_t i = 0; i < frames.size(); ++i) {
     auto img = RenderSnapshot(**renderer, scene, frames[i]);

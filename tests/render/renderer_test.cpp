@@ -563,6 +563,46 @@ TEST(Png, UnfilteredRowsRoundTripExactly) {
   std::filesystem::remove(path);
 }
 
+TEST(Png, LibdeflateRowsDecodeToTheSamePixelsAsZlibRows) {
+  // PngOptions::libdeflate (snapshots): libpng frames libdeflate's stream as one IDAT chunk; the
+  // file decodes (libpng, CRCs checked) to exactly the pixels zlib's encoding gives, RGB or RGBA,
+  // at every level, with pHYs kept; the bytes differ (another compressor).
+  Image img(53, 17, Rgba8{200, 200, 190, 255});
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < 30; ++x)
+      img.set(x, y, Rgba8{static_cast<uint8_t>(5 * x), static_cast<uint8_t>(13 * y), static_cast<uint8_t>(x ^ y), 255});
+  Image translucent = img;
+  translucent.set(40, 9, Rgba8{1, 2, 3, 40});
+  const std::string path = (std::filesystem::temp_directory_path() / "graspcheck_png_libdeflate.png").string();
+  for (const Image* im : {&img, &translucent})
+    for (int level : {1, 6, 12})
+      for (bool keep_alpha : {true, false}) {
+        PngOptions zlib_po;
+        zlib_po.compression_level = std::min(level, 9);
+        zlib_po.no_filter = true;
+        zlib_po.keep_alpha = keep_alpha;
+        zlib_po.durable = false;
+        zlib_po.dpi = 150;
+        PngOptions po = zlib_po;
+        po.compression_level = level;
+        po.libdeflate = true;
+        auto a = EncodePng(*im, zlib_po), b = EncodePng(*im, po);
+        ASSERT_TRUE(a.ok() && b.ok());
+        EXPECT_NE(*a, *b);
+        ASSERT_TRUE(WritePng(*im, path, po).ok());
+        auto back = ReadPng(path);
+        ASSERT_TRUE(back.ok()) << back.error().ToString();
+        Image expected = *im;
+        if (!keep_alpha)  // written as RGB: alpha reads back opaque
+          for (size_t i = 3; i < expected.rgba.size(); i += 4) expected.rgba[i] = 255;
+        EXPECT_TRUE(*back == expected) << "level " << level << " keep_alpha " << keep_alpha;
+        auto dpi = ReadPngDpi(path);
+        ASSERT_TRUE(dpi.ok());
+        EXPECT_NEAR(*dpi, 150.0, 0.02);
+      }
+  std::filesystem::remove(path);
+}
+
 TEST(Png, UnwritableFolderIsAClearError) {
   Image img(2, 2);
   auto s = WritePng(img, "/nonexistent_graspcheck_dir/sub/out.png");
