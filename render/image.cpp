@@ -125,11 +125,12 @@ libdeflate_compressor* ThreadCompressor(int level) {
   return compressor.get();
 }
 
-// The zlib stream of an image's unfiltered scanlines (filter byte 0, then the row's bytes) in
-// `rgb` (RGB rows) or else RGBA rows; empty when libdeflate fails.
-std::string DeflateRows(const Image& image, bool rgb, int level) {
+// The zlib stream of an image's unfiltered scanlines (filter byte 0, then the row's bytes), RGB
+// rows when `rgb` or else RGBA rows, into a buffer of this thread that the next call overwrites
+// (*stream); returns its size, 0 when libdeflate fails.
+size_t DeflateRows(const Image& image, bool rgb, int level, const uint8_t** stream) {
   libdeflate_compressor* c = ThreadCompressor(std::clamp(level, 1, 12));
-  if (!c) return {};
+  if (!c) return 0;
   const size_t channels = rgb ? 3 : 4, stride = 1 + channels * static_cast<size_t>(image.width);
   thread_local std::vector<uint8_t> rows;
   rows.resize(stride * static_cast<size_t>(image.height));
@@ -140,10 +141,11 @@ std::string DeflateRows(const Image& image, bool rgb, int level) {
     if (rgb) DropAlpha(src, static_cast<size_t>(image.width), row + 1);
     else std::memcpy(row + 1, src, channels * static_cast<size_t>(image.width));
   }
-  std::string out(libdeflate_zlib_compress_bound(c, rows.size()), '\0');
+  thread_local std::vector<uint8_t> out;  // grown once per size, never cleared: no memset per picture
+  out.resize(std::max(out.size(), libdeflate_zlib_compress_bound(c, rows.size())));
   const size_t n = libdeflate_zlib_compress(c, rows.data(), rows.size(), out.data(), out.size());
-  out.resize(n);
-  return out;
+  *stream = out.data();
+  return n;
 }
 
 }  // namespace
@@ -153,15 +155,17 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
     return MakeError(ErrorCode::kInvalidArgument, "cannot encode an empty or malformed image as PNG");
   const bool rgb = !options.keep_alpha || AllOpaque(image);
   const bool own_deflate = options.libdeflate && options.no_filter;
-  std::string idat;
+  const uint8_t* idat = nullptr;
+  size_t idat_size = 0;
   if (own_deflate) {
-    idat = DeflateRows(image, rgb, options.compression_level);
-    if (idat.empty()) return MakeError(ErrorCode::kRenderFailed, "libdeflate could not compress the image");
+    idat_size = DeflateRows(image, rgb, options.compression_level, &idat);
+    if (idat_size == 0) return MakeError(ErrorCode::kRenderFailed, "libdeflate could not compress the image");
   }
   std::vector<uint8_t> rgb_rows;
   if (rgb && !own_deflate) DropAlpha(image.rgba, &rgb_rows);
   std::string error;
   PngWriteState state;
+  if (own_deflate) state.bytes.reserve(idat_size + 128);  // signature, IHDR, pHYs, chunk frames
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, PngError, PngWarning);
   if (!png) return MakeError(ErrorCode::kRenderFailed, "libpng: cannot create a write struct");
   png_infop info = png_create_info_struct(png);
@@ -189,8 +193,7 @@ Expected<std::string> EncodePng(const Image& image, const PngOptions& options) {
   if (own_deflate) {
     // libpng frames the stream as a chunk (length, type, CRC); it counts only IDATs of its own
     // making, so png_write_end would refuse: the IEND chunk is written the same way.
-    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), reinterpret_cast<png_const_bytep>(idat.data()),
-                    idat.size());
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat, idat_size);
     png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
     png_destroy_write_struct(&png, &info);
     return std::move(state.bytes);
