@@ -43,8 +43,12 @@ void main() {
 )";
 
 // Per-vertex variant (RenderOptions::per_vertex_lighting): the same Blinn-Phong, hemisphere
-// ambient and lights, evaluated at the vertices for both sides of the surface; the fragment
-// shader only picks the side (llvmpipe's cost is the per-fragment work, ~4x less this way).
+// ambient and lights, evaluated at the vertices (llvmpipe's cost is the per-fragment work, ~4x
+// less this way) for one side of the surface, u_side: +1 the side the normals point to, -1 the
+// other. The fragment shader has one input and only passes it on: llvmpipe JIT-compiles its
+// triangle-setup code per process, and with two inputs (both sides, picked by gl_FrontFacing) that
+// took 11 ms instead of 3 ms. The caller culls the faces of the other side (Render draws an open
+// mesh twice, once per side, each time culling the other).
 // GROUND: normal +z, the fade evaluated at the vertices of a tessellated disc; no grid.
 const char* kVertexLitVertexBody = R"(
 layout(location = 0) in vec3 a_pos;
@@ -65,8 +69,8 @@ uniform vec3 u_eye_W;
 uniform vec4 u_fade_to;
 uniform float u_key_scale;    // 1; 0 draws the surface as the key light's shadow sees it
 uniform vec4 u_flat;          // a > 0: every vertex is exactly this colour (the backdrop's shadow)
-out vec4 v_front;
-out vec4 v_back;
+uniform float u_side;         // +1: shade the side the normals point to; -1: the other side
+out vec4 v_color;
 vec4 Shade(vec3 pos, vec3 n, float alpha) {
   vec3 albedo = u_rgba.rgb;
   vec3 color = albedo * mix(u_ambient_ground, u_ambient_sky, 0.5 * n.z + 0.5);
@@ -87,24 +91,21 @@ void main() {
   gl_Position = u_view_proj * p;
   // A uniform switch in the vertex stage costs nothing per fragment, and one program for the
   // whole snapshot means llvmpipe JIT-compiles one vertex, fragment and setup variant, not two.
-  if (u_flat.a > 0.0) { v_front = u_flat; v_back = u_flat; return; }
+  if (u_flat.a > 0.0) { v_color = u_flat; return; }
 #if GROUND
   float r = length(p.xy - u_ground_center) / u_ground_radius;
-  v_front = Shade(p.xyz, vec3(0.0, 0.0, 1.0), u_rgba.a * (1.0 - smoothstep(0.55, 1.0, r)));
-  v_back = v_front;
+  v_color = Shade(p.xyz, vec3(0.0, 0.0, 1.0), u_rgba.a * (1.0 - smoothstep(0.55, 1.0, r)));
 #else
   vec3 n = normalize(u_normal_mat * a_normal);
-  v_front = Shade(p.xyz, n, u_rgba.a);
-  v_back = Shade(p.xyz, -n, u_rgba.a);
+  v_color = Shade(p.xyz, u_side * n, u_rgba.a);
 #endif
 }
 )";
 
 const char* kVertexLitFragmentBody = R"(
-in vec4 v_front;
-in vec4 v_back;
+in vec4 v_color;
 out vec4 o_color;
-void main() { o_color = gl_FrontFacing ? v_front : v_back; }
+void main() { o_color = v_color; }
 )";
 
 // The fragment shader's body; variants are compiled with UNLIT, GROUND, SHADOWS and SOFT
@@ -202,6 +203,10 @@ Eigen::Matrix4d FlattenOntoGround(const Eigen::Vector3d& L, double h) {
   S(2, 3) = h;
   return S;
 }
+
+// A mirroring transform (det < 0) turns a mesh's winding over: its outward faces are then the
+// clockwise ones, for culling and gl_FrontFacing alike.
+void SetWinding(const Eigen::Isometry3d& X_WM) { glFrontFace(X_WM.linear().determinant() > 0 ? GL_CCW : GL_CW); }
 
 // Convex hull of 2-D points, counter-clockwise, without collinear points (Andrew's monotone
 // chain); fewer than 3 points when they are all collinear. Reorders *points.
@@ -1037,7 +1042,8 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     for (const auto& p : opaque) {
       if (!p.item->material.cast_shadow) continue;
       // Closed meshes cast the same shadow from their back faces alone: half the triangles.
-      if (p.gpu->closed && p.item->X_WM.linear().determinant() > 0) glEnable(GL_CULL_FACE);
+      SetWinding(p.item->X_WM);
+      if (p.gpu->closed) glEnable(GL_CULL_FACE);
       else glDisable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
       const Eigen::Matrix4f m = ToFloat(light_vp * p.item->X_WM.matrix());
@@ -1048,6 +1054,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDisable(GL_CULL_FACE);
     glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
   }
 
   // Ground placement.
@@ -1090,6 +1097,7 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     I.SetMatrix4("u_view_proj", view_proj);
     glUniform1f(I.U("u_key_scale"), 1.0f);
     glUniform4f(I.U("u_flat"), 0, 0, 0, 0);
+    glUniform1f(I.U("u_side"), 1.0f);
   };
   auto use_variant = [&](int bits) -> Status {
     auto prog = I.UseVariant(bits);
@@ -1105,6 +1113,23 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
     if (auto st = use_variant(bits); !st) return st;
     I.SetMaterial(m);
     return Ok{};
+  };
+
+  // Per-vertex lighting shades one side of a surface per draw (u_side), culling the other: the
+  // front faces with the normals as they are and, when asked, the back faces with the normals
+  // turned over, in the order asked. A mirroring transform turns the winding over, so that the
+  // front faces are then the clockwise ones.
+  auto draw_vertex_lit = [&](const Prepared& p, bool back_first, bool both_sides) {
+    SetWinding(p.item->X_WM);
+    glEnable(GL_CULL_FACE);
+    for (int pass = 0; pass < (both_sides ? 2 : 1); ++pass) {
+      const bool back = back_first == (pass == 0);
+      glCullFace(back ? GL_FRONT : GL_BACK);
+      glUniform1f(I.U("u_side"), back ? -1.0f : 1.0f);
+      I.DrawMesh(*p.gpu, p.item->X_WM);
+    }
+    glUniform1f(I.U("u_side"), 1.0f);
+    glFrontFace(GL_CCW);
   };
 
   // Projected shadows: every caster's convex hull flattened onto the ground along the key light
@@ -1174,12 +1199,18 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       glDisable(GL_BLEND);
       for (const auto& p : opaque) {
         if (auto st = use_material(p.item->material, false); !st) return st.error();
-        if (p.gpu->closed && p.item->X_WM.linear().determinant() > 0) glEnable(GL_CULL_FACE);
+        if (vertex_lit) {
+          draw_vertex_lit(p, /*back_first=*/false, /*both_sides=*/!p.gpu->closed);
+          continue;
+        }
+        SetWinding(p.item->X_WM);
+        if (p.gpu->closed) glEnable(GL_CULL_FACE);
         else glDisable(GL_CULL_FACE);
         glCullFace(GL_BACK);
         I.DrawMesh(*p.gpu, p.item->X_WM);
       }
       glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CCW);
       if (backdrop && projected_shadows) {
         // Flattened casters in the backdrop's shadow colour (flat: the backdrop has no shading),
         // drawn with the items' own program (u_flat) so no second program is JIT-compiled.
@@ -1219,12 +1250,18 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
       glEnable(GL_CULL_FACE);
       for (const auto& p : translucent) {
         if (auto st = use_material(p.item->material, false); !st) return st.error();
+        if (vertex_lit) {
+          draw_vertex_lit(p, /*back_first=*/true, /*both_sides=*/true);
+          continue;
+        }
+        SetWinding(p.item->X_WM);
         glCullFace(GL_FRONT);
         I.DrawMesh(*p.gpu, p.item->X_WM);
         glCullFace(GL_BACK);
         I.DrawMesh(*p.gpu, p.item->X_WM);
       }
       glDisable(GL_CULL_FACE);
+      glFrontFace(GL_CCW);
       glDepthMask(GL_TRUE);
       // Resolve MSAA and read back.
       // A single-sampled target is read as it is: the blit costs llvmpipe a JIT-compiled

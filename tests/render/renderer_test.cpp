@@ -378,6 +378,75 @@ TEST(PerVertexLighting, LooksLikePerPixelShading) {
   EXPECT_LT(sum / covered, kMeanLevels) << covered;
 }
 
+TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
+  // Per-vertex lighting shades one side per draw: an open box (no lid, its inside seen from
+  // above) needs its back faces drawn with the normals turned over, and a mirrored box (det < 0)
+  // has clockwise front faces. Both must match the per-pixel path, which picks the side per
+  // fragment; a missing inside or a mirrored box shaded from within is off by tens of levels.
+  TriangleMesh cup = MakeBoxMesh(Eigen::Vector3d(0.1, 0.08, 0.06));
+  std::vector<Eigen::Vector3i> walls;
+  for (const auto& t : cup.triangles) {
+    const Eigen::Vector3d n = (cup.vertices[t[1]] - cup.vertices[t[0]]).cross(cup.vertices[t[2]] - cup.vertices[t[0]]);
+    if (n.normalized().z() < 0.9) walls.push_back(t);  // drop the lid
+  }
+  cup.triangles = walls;
+  ASSERT_FALSE(AnalyzeTopology(cup).closed());
+  RenderScene scene;
+  DrawItem open;
+  open.mesh = std::make_shared<TriangleMesh>(cup);
+  open.material.rgba = Eigen::Vector4d(0.2, 0.5, 0.9, 1);
+  scene.items.push_back(open);
+  DrawItem mirrored;
+  mirrored.mesh = std::make_shared<TriangleMesh>(MakeBoxMesh(Eigen::Vector3d(0.05, 0.04, 0.03)));
+  mirrored.X_WM.linear() = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+  mirrored.X_WM.translation() = Eigen::Vector3d(0.12, 0, 0);
+  mirrored.material.rgba = Eigen::Vector4d(0.9, 0.4, 0.2, 1);
+  scene.items.push_back(mirrored);
+  Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
+  RenderOptions opt;
+  opt.width = 160;
+  opt.height = 120;
+  opt.shadows = false;
+  auto pixel = R().Render(scene, cam, opt);
+  opt.per_vertex_lighting = true;
+  auto vertex = R().Render(scene, cam, opt);
+  ASSERT_TRUE(pixel.ok() && vertex.ok());
+  double sum = 0;
+  int covered = 0;
+  for (int y = 0; y < opt.height; ++y)
+    for (int x = 0; x < opt.width; ++x) {
+      const Rgba8 a = pixel->at(x, y), b = vertex->at(x, y);
+      if (a == (Rgba8{255, 255, 255, 255})) continue;
+      ++covered;
+      sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
+    }
+  ASSERT_GT(covered, 2000);
+  constexpr double kMeanLevels = 2;  // as LooksLikePerPixelShading: flat faces, highlights aside
+  EXPECT_LT(sum / covered, kMeanLevels) << covered;
+  // A box is its own mirror image: mirrored or not, both paths draw the same picture (a mirrored
+  // box shaded from within has a dark lid).
+  RenderScene plain_scene = scene, mirrored_scene = scene;
+  plain_scene.items = {scene.items[1]};
+  plain_scene.items[0].X_WM.linear().setIdentity();
+  mirrored_scene.items = {scene.items[1]};
+  for (bool per_vertex : {false, true}) {
+    opt.per_vertex_lighting = per_vertex;
+    auto a = R().Render(plain_scene, cam, opt), b = R().Render(mirrored_scene, cam, opt);
+    ASSERT_TRUE(a.ok() && b.ok());
+    double diff = 0;
+    int box_pixels = 0;
+    for (int y = 0; y < opt.height; ++y)
+      for (int x = 0; x < opt.width; ++x) {
+        const Rgba8 u = a->at(x, y), v = b->at(x, y);
+        if (u == (Rgba8{255, 255, 255, 255}) && v == u) continue;
+        ++box_pixels;
+        diff += (std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b)) / 3.0;
+      }
+    ASSERT_GT(box_pixels, 500);
+    EXPECT_LT(diff / box_pixels, 1.0) << "per_vertex " << per_vertex;
+  }
+}
+
 // Sets an environment variable for one scope (the program cache reads its folder per context).
 class ScopedEnv {
  public:
