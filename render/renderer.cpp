@@ -14,7 +14,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <mutex>
 #include <new>
+#include <thread>
 #include <unordered_map>
 
 namespace graspcheck {
@@ -1294,11 +1296,65 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   return out;
 }
 
+namespace {
+
+// The renderer PrewarmThreadRenderer is making, until a thread adopts it.
+struct Prewarmed {
+  std::mutex mutex;
+  std::thread thread;
+  std::unique_ptr<Renderer> renderer;  // set by the thread when it is done (null if Create failed)
+  bool pending = false;                // a thread was started and nobody has adopted its result
+
+  // Waits for the warm-up and hands its renderer over (null: none, or Create failed).
+  std::unique_ptr<Renderer> Adopt() {
+    std::thread finishing;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!pending) return nullptr;
+      pending = false;
+      finishing = std::move(thread);
+    }
+    if (finishing.joinable()) finishing.join();
+    std::lock_guard<std::mutex> lock(mutex);
+    return std::move(renderer);
+  }
+  ~Prewarmed() {
+    if (thread.joinable()) thread.join();
+    (void)renderer.release();  // Mesa's own statics may already be gone: leave it to the exit
+  }
+};
+
+Prewarmed& ThePrewarmed() {
+  static Prewarmed p;
+  return p;
+}
+
+}  // namespace
+
+void PrewarmThreadRenderer(std::function<void(Renderer&)> warm_up) {
+  Prewarmed& p = ThePrewarmed();
+  std::lock_guard<std::mutex> lock(p.mutex);
+  if (p.pending) return;
+  p.pending = true;
+  p.thread = std::thread([&p, warm_up = std::move(warm_up)] {
+    auto r = Renderer::Create();
+    if (!r) return;
+    if (warm_up) warm_up(**r);
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbound here; Render makes it current where it runs
+    std::lock_guard<std::mutex> lock(p.mutex);
+    p.renderer = std::move(r).value();
+  });
+}
+
 Expected<Renderer*> ThreadRenderer() {
   thread_local std::unique_ptr<Renderer> renderer;
   thread_local std::string failure;
   if (renderer) return renderer.get();
   if (!failure.empty()) return MakeError(ErrorCode::kRenderFailed, failure);
+  if (auto adopted = ThePrewarmed().Adopt()) {
+    renderer = std::move(adopted);
+    return renderer.get();
+  }
   auto r = Renderer::Create();
   if (!r) {
     failure = r.error().message;

@@ -5,6 +5,7 @@
 // GL headers are included only in render/*.cpp; this header is GL-free.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -124,7 +125,19 @@ class Renderer {
 };
 
 // The calling thread's renderer, created on first use and kept until the thread exits.
-// Lets a worker render many trials with one context. Errors: as Renderer::Create.
+// Lets a worker render many trials with one context. Errors: as Renderer::Create. A thread
+// without one first adopts a renderer that PrewarmThreadRenderer made, if there is one.
 Expected<Renderer*> ThreadRenderer();
+
+// Creates a renderer on a new thread and runs `warm_up` with it there (e.g. one picture drawn
+// as snapshots draw them, so that llvmpipe compiles that drawing's shader variants). A process
+// pays this once: the OSMesa context (~10 ms of CPU here) and the JIT of the first draw (~20 ms).
+// Started before other start-up work (loading, decomposing), it runs alongside it on another core:
+// the CPU time is the same, the wait for it is gone. The next ThreadRenderer() call on a thread
+// without a renderer adopts this one, waiting for the warm-up to end if need be; if creating it
+// failed, that thread creates its own (and gets the error). At most one is waiting at a time: a
+// second call while one is waiting does nothing. A renderer nobody adopts is left to the process's
+// exit (not destroyed during static destruction).
+void PrewarmThreadRenderer(std::function<void(Renderer&)> warm_up);
 
 }  // namespace graspcheck

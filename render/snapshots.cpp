@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "planner/file_io.h"
+#include "planner/primitives.h"
 #include "render/text.h"
 
 namespace graspcheck {
@@ -95,6 +96,35 @@ Expected<Image> RenderSnapshot(Renderer& renderer, const SnapshotScene& s, const
     }
   }
   return img;
+}
+
+void PrewarmSnapshotRenderer(const SnapshotParams& params) {
+  PrewarmThreadRenderer([params](Renderer& renderer) {
+    // What matters to llvmpipe is the drawing's state (program, culling, depth, the projected
+    // shadow), not its geometry: a box for the object, a box for the one gripper part.
+    SnapshotScene s;
+    s.params = params;
+    s.object_O = std::make_shared<TriangleMesh>(MakeBoxMesh(Eigen::Vector3d(0.06, 0.06, 0.1)));
+    GripperVisual::Part part;
+    part.link = 0;
+    part.mesh_Geo = std::make_shared<TriangleMesh>(MakeBoxMesh(Eigen::Vector3d(0.02, 0.1, 0.02)));
+    part.X_LGeo.translation() = Eigen::Vector3d(0, 0, 0.08);
+    s.gripper.parts.push_back(part);
+    s.ground.enabled = true;
+    s.ground.z = -0.05;
+    s.ground.radius = 1.0;
+    auto view = NamedViewDirection(params.view);
+    if (!view) return;
+    BoundingSphere sphere;
+    sphere.center_W = Eigen::Vector3d::Zero();
+    sphere.radius = 0.2;
+    s.camera = FrameSphere(sphere, *view, static_cast<double>(params.width) / params.height, 0.02);
+    SnapshotFrame frame;
+    frame.label = "close";
+    frame.X_WL = {Eigen::Isometry3d::Identity()};
+    frame.outcome = "held";
+    (void)RenderSnapshot(renderer, s, frame);
+  });
 }
 
 namespace {

@@ -87,4 +87,10 @@ Expected<std::vector<std::string>> RenderTrialSnapshots(const SnapshotScene& sce
                                                         const std::vector<SnapshotFrame>& frames,
                                                         const std::string& results_dir, const std::string& stem);
 
+// Starts warming a renderer up for snapshots drawn with `params` on another thread
+// (PrewarmThreadRenderer): one picture of a box held by a box, drawn as RenderSnapshot draws,
+// so that llvmpipe's shader variants for snapshots are compiled before the first real one. Call
+// it first thing when snapshots will be drawn; the first thread to draw one adopts the renderer.
+void PrewarmSnapshotRenderer(const SnapshotParams& params = {});
+
 }  // namespace graspcheck

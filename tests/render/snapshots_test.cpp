@@ -83,6 +83,35 @@ TEST(Snapshots, SameCameraForEveryFrameAndDeterministic) {
   EXPECT_NE(c, (Rgba8{255, 255, 255, 255}));
 }
 
+TEST(Snapshots, PrewarmedRendererIsAdoptedByTheNextThreadAndDrawsTheSamePictures) {
+  // PrewarmSnapshotRenderer builds a renderer on its own thread and draws one picture with it;
+  // the next thread without a renderer adopts it (its programs are already there: nothing is
+  // drawn in this thread before the stats are read) and draws exactly what a fresh one draws.
+  auto fresh = Renderer::Create();
+  ASSERT_TRUE(fresh.ok()) << fresh.error().ToString();
+  auto want = RenderSnapshot(**fresh, F().scene, Frame("close", "held"));
+  ASSERT_TRUE(want.ok());
+  PrewarmSnapshotRenderer(F().scene.params);
+  Renderer::ProgramStats before;
+  Expected<Image> got = MakeError(ErrorCode::kRenderFailed, "not drawn");
+  std::thread([&] {
+    auto r = ThreadRenderer();
+    if (!r.ok()) return;
+    before = (*r)->program_stats();
+    got = RenderSnapshot(**r, F().scene, Frame("close", "held"));
+  }).join();
+  EXPECT_GE(before.loaded + before.compiled, 1) << "the thread did not adopt the warmed-up renderer";
+  ASSERT_TRUE(got.ok()) << got.error().ToString();
+  EXPECT_TRUE(*got == *want);
+  // Nothing is waiting any more: the next new thread makes its own renderer, with no programs yet.
+  Renderer::ProgramStats own;
+  std::thread([&] {
+    auto r = ThreadRenderer();
+    if (r.ok()) own = (*r)->program_stats();
+  }).join();
+  EXPECT_EQ(own.loaded + own.compiled, 0);
+}
+
 TEST(Snapshots, UnwritableFolderIsAnErrorNotACrash) {
   auto paths = RenderTrialSnapshots(F().scene, {Frame("close", "held")}, "/proc/graspcheck_no_such_dir", "x");
   ASSERT_FALSE(paths.ok());

@@ -68,6 +68,9 @@ int RunValidate(const std::vector<std::string>& argv) {
   std::vector<std::string> protocols = args.Has("protocols") ? SplitList(args.Get("protocols")) : StandardProtocols();
   if (auto st = CheckProtocols(protocols); !st.ok()) return Fail(kExitUsage, st.error().message);
 
+  // The renderer's one-time cost (OSMesa context, llvmpipe's first JIT) runs on another core
+  // while the job loads and decomposes the object (PrewarmThreadRenderer).
+  if (args.Has("snapshots")) PrewarmSnapshotRenderer();
   std::vector<std::string> notes;
   auto job = MakeValidationJob(in, params, &notes);
   if (!job) return Fail(job.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
