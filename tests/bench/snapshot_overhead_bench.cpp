@@ -3,6 +3,9 @@
 // `graspcheck validate` on its grasps with and without --snapshots (same grasps, protocols,
 // --jobs 1), alternating, several times, and prints the CPU and wall time of each run and the
 // overhead. CPU time (user + sys of the child) is the figure to trust on a busy machine.
+// cpu_ovh% compares the medians of the runs with and without; paired% is the median over the
+// repeats of (on - off) / off for the two runs of one repeat, taken back to back, so that a slow
+// spell of the host (every process ~1.4x slower for a while) falls on both runs of a pair.
 //   build/bench/snapshot_overhead_bench [--objects mug,box,...] [--gripper G] [--grasps N]
 //                                       [--protocols P,Q] [--repeats R] [--keep DIR]
 // The graspcheck binary is found next to this one's folder (build/bench/.. = build/).
@@ -101,8 +104,8 @@ int main(int argc, char** argv) {
   setenv("LP_NUM_THREADS", "0", 0);
   std::printf("snapshot_overhead_bench: graspcheck validate --jobs 1 --grasps %s, gripper %s, %d repeats (alternating)\n",
               grasps.c_str(), gripper.c_str(), repeats);
-  std::printf("%-10s %6s %10s %10s %10s %10s %9s %9s\n", "object", "shots", "cpu_off_s", "cpu_on_s", "wall_off_s",
-              "wall_on_s", "cpu_ovh%", "wall_ovh%");
+  std::printf("%-10s %6s %10s %10s %10s %10s %9s %9s %9s\n", "object", "shots", "cpu_off_s", "cpu_on_s", "wall_off_s",
+              "wall_on_s", "cpu_ovh%", "wall_ovh%", "paired%");
   double sum_off = 0, sum_on = 0, sum_woff = 0, sum_won = 0;
   int failures = 0;
   for (const auto& object : graspcheck::SplitList(objects)) {
@@ -117,7 +120,7 @@ int main(int argc, char** argv) {
       ++failures;
       continue;
     }
-    std::vector<double> off, on, woff, won;
+    std::vector<double> off, on, woff, won, paired;
     size_t shots = 0;
     for (int r = 0; r < repeats; ++r) {
       for (int with : {0, 1}) {
@@ -135,6 +138,7 @@ int main(int argc, char** argv) {
         }
         (with ? on : off).push_back(t.cpu_s);
         (with ? won : woff).push_back(t.wall_s);
+        if (with && off.size() == on.size()) paired.push_back((on.back() - off.back()) / off.back());
         if (with) {
           shots = 0;
           for (const auto& e : fs::directory_iterator(out / "snapshots"))
@@ -145,8 +149,8 @@ int main(int argc, char** argv) {
     if (off.empty() || on.empty()) continue;
     const double c0 = Median(off), c1 = Median(on), w0 = Median(woff), w1 = Median(won);
     sum_off += c0; sum_on += c1; sum_woff += w0; sum_won += w1;
-    std::printf("%-10s %6zu %10.3f %10.3f %10.3f %10.3f %8.1f%% %8.1f%%\n", object.c_str(), shots, c0, c1, w0, w1,
-                100 * (c1 - c0) / c0, 100 * (w1 - w0) / w0);
+    std::printf("%-10s %6zu %10.3f %10.3f %10.3f %10.3f %8.1f%% %8.1f%% %8.1f%%\n", object.c_str(), shots, c0, c1, w0, w1,
+                100 * (c1 - c0) / c0, 100 * (w1 - w0) / w0, 100 * Median(paired));
   }
   if (sum_off > 0)
     std::printf("%-10s %6s %10.3f %10.3f %10.3f %10.3f %8.1f%% %8.1f%%   (target: <= 15%%)\n", "all", "", sum_off, sum_on,
