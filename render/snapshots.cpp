@@ -98,6 +98,16 @@ Expected<Image> RenderSnapshot(Renderer& renderer, const SnapshotScene& s, const
   return img;
 }
 
+PngOptions SnapshotPngOptions(const SnapshotParams& params) {
+  PngOptions po;
+  po.compression_level = params.png_compression;
+  po.no_filter = true;  // fastest and, for these flat pictures, smallest (PngOptions::no_filter)
+  po.keep_alpha = false;  // opaque pictures (RenderSnapshot draws over an opaque backdrop): RGB
+  po.libdeflate = true;  // PngOptions::libdeflate: ~1.5x faster than zlib at level 1, and smaller
+  po.durable = false;  // still atomic (rename); an fsync per picture would cost more than drawing it
+  return po;
+}
+
 void PrewarmSnapshotRenderer(const SnapshotParams& params) {
   PrewarmThreadRenderer([params](Renderer& renderer) {
     // What matters to llvmpipe is the drawing's state (program, culling, depth, the projected
@@ -148,12 +158,7 @@ Expected<std::vector<std::string>> RenderTrialSnapshots(const SnapshotScene& sce
     made_dir = dir;
   }
   std::vector<std::string> paths;
-  PngOptions po;
-  po.compression_level = scene.params.png_compression;
-  po.no_filter = true;  // fastest and, for these flat pictures, smallest (PngOptions::no_filter)
-  po.keep_alpha = false;  // opaque pictures (RenderSnapshot draws over an opaque backdrop): RGB
-  po.libdeflate = true;  // PngOptions::libdeflate: ~1.5x faster than zlib at level 1, and smaller
-  po.durable = false;  // still atomic (rename); an fsync per picture would cost more than drawing it
+  const PngOptions po = SnapshotPngOptions(scene.params);
   for (size_t i = 0; i < frames.size(); ++i) {
     auto img = RenderSnapshot(**renderer, scene, frames[i]);
     if (!img) return img.error();

@@ -37,7 +37,7 @@ struct SnapshotParams {
   bool shadows = true;
   int shadow_map_size = 512;      // texels per side of the key light's shadow map (1024: ~5 ms more at 640x480, alike to the eye)
   std::string view = "iso";      // named view for the per-object camera
-  int png_compression = 1;       // zlib level: 1 is fast and still small for flat-shaded pictures
+  int png_compression = 1;       // libdeflate level (1..12): 1 is fast and still small for flat-shaded pictures
   int frame_thickness = 0;       // px of the outcome frame; 0 = auto (1.2% of the smaller side)
   bool label = true;             // "close: held" in the top-left corner (stb_truetype)
   bool per_vertex_lighting = true;  // RenderOptions::per_vertex_lighting: ~3x cheaper, no grid; false: figure quality
@@ -76,6 +76,10 @@ SnapshotFrame MakeSnapshotFrame(const std::string& label, const Eigen::Isometry3
 
 // sRGB colour for an outcome name: held green, slipped amber, dropped red, others grey.
 Rgba8 OutcomeColor(const std::string& outcome);
+
+// How RenderTrialSnapshots encodes a snapshot: RGB, no filter, libdeflate at
+// params.png_compression, renamed into place without fsync.
+PngOptions SnapshotPngOptions(const SnapshotParams& params);
 
 // Renders one frame (picture plus outcome frame and label) without writing it.
 Expected<Image> RenderSnapshot(Renderer& renderer, const SnapshotScene& scene, const SnapshotFrame& frame);

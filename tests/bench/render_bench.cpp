@@ -121,9 +121,7 @@ void BM_SnapshotWithPng(benchmark::State& state) {
   // 0: figure quality (per-pixel lighting, shadow map, ground plane with grid and fade).
   scene.params.per_vertex_lighting = scene.params.backdrop_ground = state.range(1) != 0;
   const std::clock_t c0 = std::clock();  // process CPU time: includes llvmpipe's worker threads
-  PngOptions po;
-  po.compression_level = Bench().snapshot->params.png_compression;
-  po.no_filter = true;  // as RenderTrialSnapshots writes them
+  const PngOptions po = SnapshotPngOptions(Bench().snapshot->params);  // as RenderTrialSnapshots writes them
   int i = 0;
   size_t bytes = 0;
   double png_s = 0;
@@ -193,9 +191,7 @@ void BM_ValidateSnapshot(benchmark::State& state) {
   const int png = static_cast<int>(state.range(4));
   Renderer* r = ThreadRenderer().value();
   const std::string dir = (std::filesystem::temp_directory_path() / "graspcheck_render_bench_v").string();
-  PngOptions po;
-  po.compression_level = scene.params.png_compression;
-  po.no_filter = true;  // as RenderTrialSnapshots writes them
+  const PngOptions po = SnapshotPngOptions(scene.params);  // as RenderTrialSnapshots writes them
   int i = 0;
   size_t bytes = 0;
   for (auto _ : state) {
