@@ -347,12 +347,24 @@ TEST(PerVertexLighting, ShadowFallsWhereTheKeyLightProjectsTheCaster) {
              Encoded(scene.ground.rgba, 0.2 + 0.5 * nl), kUnormLevels, "shadows off");
 }
 
-TEST(PerVertexLighting, LooksLikePerPixelShading) {
-  // Same lights and materials evaluated at the vertices: on a 16x32 sphere and a box the
-  // pictures differ only where Gouraud interpolation smears highlights.
-  RenderScene scene = LitScene();
-  scene.items[1].material.rgba[3] = 1;  // opaque ball
-  scene.ground.enabled = false;
+// Mean difference of two same-sized pictures in 8-bit levels (mean over r, g, b) over the pixels
+// where the first is not the white background; *covered counts them.
+double MeanLevelsApart(const Image& a, const Image& b, int* covered) {
+  double sum = 0;
+  *covered = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const Rgba8 u = a.at(x, y), v = b.at(x, y);
+      if (u == (Rgba8{255, 255, 255, 255})) continue;
+      ++*covered;
+      sum += (std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b)) / 3.0;
+    }
+  return *covered ? sum / *covered : 0;
+}
+
+// The per-pixel and the per-vertex picture of a scene (iso view, 160x120, no shadows): their
+// MeanLevelsApart; -1 when either fails to render.
+double PerPixelAndPerVertexApart(const RenderScene& scene, int* covered) {
   const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
   RenderOptions opt;
   opt.width = 160;
@@ -361,21 +373,24 @@ TEST(PerVertexLighting, LooksLikePerPixelShading) {
   auto pixel = R().Render(scene, cam, opt);
   opt.per_vertex_lighting = true;
   auto vertex = R().Render(scene, cam, opt);
-  ASSERT_TRUE(pixel.ok() && vertex.ok());
-  double sum = 0;
+  *covered = 0;
+  if (!pixel.ok() || !vertex.ok()) return -1;
+  return MeanLevelsApart(*pixel, *vertex, covered);
+}
+
+TEST(PerVertexLighting, LooksLikePerPixelShading) {
+  // Same lights and materials evaluated at the vertices: on a 16x32 sphere and a box the
+  // pictures differ only where Gouraud interpolation smears highlights.
+  RenderScene scene = LitScene();
+  scene.items[1].material.rgba[3] = 1;  // opaque ball
+  scene.ground.enabled = false;
   int covered = 0;
-  for (int y = 0; y < opt.height; ++y)
-    for (int x = 0; x < opt.width; ++x) {
-      const Rgba8 a = pixel->at(x, y), b = vertex->at(x, y);
-      if (a == (Rgba8{255, 255, 255, 255})) continue;
-      ++covered;
-      sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
-    }
+  const double mean = PerPixelAndPerVertexApart(scene, &covered);
   ASSERT_GT(covered, 2000);
   // Mean difference over covered pixels, in 8-bit levels (0.4 measured): highlights move, the
   // rest agrees; a wrong light, normal or gamma shifts whole faces by tens of levels.
   constexpr double kMeanLevels = 2;
-  EXPECT_LT(sum / covered, kMeanLevels) << covered;
+  EXPECT_LT(mean, kMeanLevels) << covered;
 }
 
 TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
@@ -402,29 +417,18 @@ TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
   mirrored.X_WM.translation() = Eigen::Vector3d(0.12, 0, 0);
   mirrored.material.rgba = Eigen::Vector4d(0.9, 0.4, 0.2, 1);
   scene.items.push_back(mirrored);
-  Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
+  int covered = 0;
+  const double mean = PerPixelAndPerVertexApart(scene, &covered);
+  ASSERT_GT(covered, 2000);
+  constexpr double kMeanLevels = 2;  // as LooksLikePerPixelShading: flat faces, highlights aside
+  EXPECT_LT(mean, kMeanLevels) << covered;
+  // A box is its own mirror image: mirrored or not, both paths draw the same picture (a mirrored
+  // box shaded from within has a dark lid).
+  const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
   RenderOptions opt;
   opt.width = 160;
   opt.height = 120;
   opt.shadows = false;
-  auto pixel = R().Render(scene, cam, opt);
-  opt.per_vertex_lighting = true;
-  auto vertex = R().Render(scene, cam, opt);
-  ASSERT_TRUE(pixel.ok() && vertex.ok());
-  double sum = 0;
-  int covered = 0;
-  for (int y = 0; y < opt.height; ++y)
-    for (int x = 0; x < opt.width; ++x) {
-      const Rgba8 a = pixel->at(x, y), b = vertex->at(x, y);
-      if (a == (Rgba8{255, 255, 255, 255})) continue;
-      ++covered;
-      sum += (std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b)) / 3.0;
-    }
-  ASSERT_GT(covered, 2000);
-  constexpr double kMeanLevels = 2;  // as LooksLikePerPixelShading: flat faces, highlights aside
-  EXPECT_LT(sum / covered, kMeanLevels) << covered;
-  // A box is its own mirror image: mirrored or not, both paths draw the same picture (a mirrored
-  // box shaded from within has a dark lid).
   RenderScene plain_scene = scene, mirrored_scene = scene;
   plain_scene.items = {scene.items[1]};
   plain_scene.items[0].X_WM.linear().setIdentity();
@@ -433,17 +437,10 @@ TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
     opt.per_vertex_lighting = per_vertex;
     auto a = R().Render(plain_scene, cam, opt), b = R().Render(mirrored_scene, cam, opt);
     ASSERT_TRUE(a.ok() && b.ok());
-    double diff = 0;
     int box_pixels = 0;
-    for (int y = 0; y < opt.height; ++y)
-      for (int x = 0; x < opt.width; ++x) {
-        const Rgba8 u = a->at(x, y), v = b->at(x, y);
-        if (u == (Rgba8{255, 255, 255, 255}) && v == u) continue;
-        ++box_pixels;
-        diff += (std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b)) / 3.0;
-      }
+    const double apart = MeanLevelsApart(*a, *b, &box_pixels);
     ASSERT_GT(box_pixels, 500);
-    EXPECT_LT(diff / box_pixels, 1.0) << "per_vertex " << per_vertex;
+    EXPECT_LT(apart, 1.0) << "per_vertex " << per_vertex;
   }
 }
 
