@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 #include "render/snapshots.h"
 #include "sim/simulate.h"
+#include "validation/results_io.h"
 #include "validation/run.h"
 
 namespace graspcheck {
@@ -401,10 +402,11 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
       auto paths = RenderTrialSnapshots(*st.snapshots, frames, (fs::path(out_dir) / unit_dir).string(), stem);
       if (paths) {
         for (const auto& p : *paths) rec.snapshots.push_back((fs::path(unit_dir) / p).string());
-        auto last = ReadPng((fs::path(out_dir) / rec.snapshots.back()).string());
-        if (last) {
+        // The contact sheet shows the picture of how the trial ended (DecidingSnapshot).
+        auto shown = ReadPng((fs::path(out_dir) / rec.snapshots[static_cast<size_t>(DecidingSnapshot(rec))]).string());
+        if (shown) {
           std::lock_guard<std::mutex> lock(st.mutex);
-          st.last_frames[grasp_id] = std::move(*last);
+          st.last_frames[grasp_id] = std::move(*shown);
         }
       } else {
         rec.snapshot_error = paths.error().ToString();
@@ -435,7 +437,8 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
     }
     for (const auto& t : trials)
       if (!frames.count(t.grasp_id) && !t.snapshots.empty())
-        if (auto img = ReadPng((fs::path(out_dir) / t.snapshots.back()).string())) frames[t.grasp_id] = std::move(*img);
+        if (auto img = ReadPng((fs::path(out_dir) / t.snapshots[static_cast<size_t>(DecidingSnapshot(t))]).string()))
+          frames[t.grasp_id] = std::move(*img);
     std::vector<const TrialRecord*> order;
     for (const auto& t : trials)
       if (frames.count(t.grasp_id)) order.push_back(&t);
@@ -445,10 +448,10 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
       SheetCell c;
       c.image = std::move(frames.at(t->grasp_id));
       char cap[96];
-      std::snprintf(cap, sizeof cap, "#%d eps %.3f %s", t->grasp_id, t->epsilon,
-                    !t->error.empty() ? "error" : t->held_all ? "held" : "failed");
+      const std::string outcome = TrialOutcome(*t);
+      std::snprintf(cap, sizeof cap, "#%d eps %.3f %s", t->grasp_id, t->epsilon, outcome.c_str());
       c.caption = cap;
-      c.color = OutcomeColor(t->held_all ? "held" : "dropped");
+      c.color = OutcomeColor(outcome);
       cells.push_back(std::move(c));
     }
     if (cells.empty()) return;

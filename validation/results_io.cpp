@@ -114,6 +114,33 @@ UnitResult UnitResultFromJson(const nlohmann::json& j) {
   return u;
 }
 
+const ProtocolResult* DecidingProtocol(const TrialRecord& t) {
+  if (!t.error.empty() || t.held_all) return nullptr;
+  for (const auto& p : t.protocols)
+    if (p.outcome != Outcome::kHeld && p.outcome != Outcome::kNotRun) return &p;
+  return nullptr;
+}
+
+std::string TrialOutcome(const TrialRecord& t) {
+  if (!t.error.empty()) return "error";
+  if (t.held_all) return "held";
+  const ProtocolResult* p = DecidingProtocol(t);
+  return p ? OutcomeName(p->outcome) : "not-run";
+}
+
+int DecidingSnapshot(const TrialRecord& t) {
+  if (t.snapshots.empty()) return -1;
+  if (const ProtocolResult* p = DecidingProtocol(t)) {
+    const std::string suffix = "_" + p->protocol + ".png";
+    for (size_t i = 0; i < t.snapshots.size(); ++i) {
+      const std::string& s = t.snapshots[i];
+      if (s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0)
+        return static_cast<int>(i);
+    }
+  }
+  return static_cast<int>(t.snapshots.size()) - 1;  // held, or the deciding protocol has no picture
+}
+
 bool TrialCounts(const TrialRecord& t) {
   if (!t.error.empty() || t.protocols.empty()) return false;
   for (const auto& p : t.protocols) {

@@ -29,6 +29,7 @@
 #include "render/snapshots.h"
 #include "sim/trial.h"
 #include "validation/cli/command.h"
+#include "validation/results_io.h"
 
 namespace graspcheck::cli {
 namespace {
@@ -51,7 +52,9 @@ kinds:
   sheet DIR|TRIALS.jsonl    contact sheet of the trials' snapshots, ordered by predicted epsilon;
                             trials without PNGs are drawn from their recorded states (object and
                             gripper from the grasps.json under DIR, or --grasps FILE)
-                            [--columns C] [--cell-width PX] [--title TEXT] [--snapshot first|last]
+                            [--columns C] [--cell-width PX] [--title TEXT] [--snapshot deciding|first|last]
+                            (deciding, the default: the picture at the end of the protocol
+                            that decided the trial's outcome, as its caption says)
 
 options:
   --out FILE.png            output image (required)
@@ -355,12 +358,13 @@ int RenderSceneFigure(const std::vector<std::string>& pos, Args& a, const Common
   return RenderAndWrite(std::move(scene), c);
 }
 
-std::string TrialOutcome(const TrialRecord& r) {
-  if (!r.error.empty()) return "error";
-  if (r.held_all) return "held";
-  for (const auto& p : r.protocols)
-    if (p.outcome != Outcome::kHeld && p.outcome != Outcome::kNotRun) return OutcomeName(p.outcome);
-  return "not-run";
+// The recorded state a sheet shows for --snapshot deciding (the one labelled with the protocol
+// that decided the outcome, else the last) or last.
+const SimState& DecidingOrLastState(const TrialRecord& r, const std::string& which) {
+  if (const ProtocolResult* p = which == "deciding" ? DecidingProtocol(r) : nullptr)
+    for (const auto& st : r.states)
+      if (st.label == p->protocol) return st;
+  return r.states.back();
 }
 
 // Objects of a results folder: every grasps.json found under it (or given), by object name.
@@ -440,7 +444,9 @@ int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
     records.push_back(TrialRecordFromJson(j));
   }
   if (records.empty()) return Fail(kExitInputError, "render sheet: no trials in " + trials.string());
-  const std::string which = a.Get("snapshot", "last");
+  const std::string which = a.Get("snapshot", "deciding");
+  if (which != "deciding" && which != "first" && which != "last")
+    return Fail(kExitUsage, "render sheet: --snapshot must be deciding, first or last, not " + which);
   std::map<std::string, SheetObject> objects;
   if (a.Has("grasps")) {
     auto file = ReadGraspFile(a.Get("grasps"));
@@ -461,9 +467,11 @@ int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
     e.epsilon = r.epsilon;
     e.outcome = TrialOutcome(r);
     if (!r.snapshots.empty()) {
-      e.snapshot_png = which == "first" ? r.snapshots.front() : r.snapshots.back();
+      e.snapshot_png = which == "first" ? r.snapshots.front()
+                       : which == "last" ? r.snapshots.back()
+                                         : r.snapshots[static_cast<size_t>(DecidingSnapshot(r))];
     } else if (!r.states.empty() && objects.count(r.object)) {
-      e.snapshot_png = RenderStateSnapshot(r, which == "first" ? r.states.front() : r.states.back(), &objects[r.object], tmp);
+      e.snapshot_png = RenderStateSnapshot(r, which == "first" ? r.states.front() : DecidingOrLastState(r, which), &objects[r.object], tmp);
       rendered += !e.snapshot_png.empty();
     }
     entries.push_back(std::move(e));
