@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <new>
@@ -1301,25 +1302,30 @@ namespace {
 // The renderer PrewarmThreadRenderer is making, until a thread adopts it.
 struct Prewarmed {
   std::mutex mutex;
+  std::condition_variable done;
   std::thread thread;
-  std::unique_ptr<Renderer> renderer;  // set by the thread when it is done (null if Create failed)
-  bool pending = false;                // a thread was started and nobody has adopted its result
+  std::unique_ptr<Renderer> renderer;  // set by the thread when it ends (null if Create failed)
+  bool running = false;                // the warm-up thread has not ended
+  bool pending = false;                // a warm-up was started and nobody has adopted it
 
-  // Waits for the warm-up and hands its renderer over (null: none, or Create failed).
+  // Waits for the warm-up thread to end, and joins it.
+  void Wait() {
+    std::unique_lock<std::mutex> lock(mutex);
+    done.wait(lock, [this] { return !running; });
+    std::thread ended = std::move(thread);
+    lock.unlock();
+    if (ended.joinable()) ended.join();
+  }
+  // Waits for the warm-up to end and hands its renderer over (null: none, or Create failed).
   std::unique_ptr<Renderer> Adopt() {
-    std::thread finishing;
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!pending) return nullptr;
-      pending = false;
-      finishing = std::move(thread);
-    }
-    if (finishing.joinable()) finishing.join();
-    std::lock_guard<std::mutex> lock(mutex);
+    std::unique_lock<std::mutex> lock(mutex);
+    if (!pending) return nullptr;
+    done.wait(lock, [this] { return !running; });
+    pending = false;
     return std::move(renderer);
   }
   ~Prewarmed() {
-    if (thread.joinable()) thread.join();
+    Wait();
     (void)renderer.release();  // Mesa's own statics may already be gone: leave it to the exit
   }
 };
@@ -1333,18 +1339,24 @@ Prewarmed& ThePrewarmed() {
 
 void PrewarmThreadRenderer(std::function<void(Renderer&)> warm_up) {
   Prewarmed& p = ThePrewarmed();
-  std::lock_guard<std::mutex> lock(p.mutex);
-  if (p.pending) return;
-  p.pending = true;
+  std::unique_lock<std::mutex> lock(p.mutex);
+  if (p.pending || p.running) return;
+  if (p.thread.joinable()) p.thread.join();  // an earlier warm-up, ended and adopted
+  p.running = p.pending = true;
   p.thread = std::thread([&p, warm_up = std::move(warm_up)] {
     auto r = Renderer::Create();
-    if (!r) return;
-    if (warm_up) warm_up(**r);
-    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbound here; Render makes it current where it runs
+    if (r) {
+      if (warm_up) warm_up(**r);
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // unbound here; Render makes it current where it runs
+    }
     std::lock_guard<std::mutex> lock(p.mutex);
-    p.renderer = std::move(r).value();
+    if (r) p.renderer = std::move(r).value();
+    p.running = false;
+    p.done.notify_all();
   });
 }
+
+void WaitForPrewarm() { ThePrewarmed().Wait(); }
 
 Expected<Renderer*> ThreadRenderer() {
   thread_local std::unique_ptr<Renderer> renderer;

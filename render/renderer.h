@@ -140,4 +140,9 @@ Expected<Renderer*> ThreadRenderer();
 // exit (not destroyed during static destruction).
 void PrewarmThreadRenderer(std::function<void(Renderer&)> warm_up);
 
+// Waits until a warm-up that PrewarmThreadRenderer started has ended (its renderer, if any, is
+// still there to adopt). Call it before leaving main when one may still be running: a warm-up
+// still drawing while static objects are destroyed could use one that is gone.
+void WaitForPrewarm();
+
 }  // namespace graspcheck

@@ -103,13 +103,24 @@ TEST(Snapshots, PrewarmedRendererIsAdoptedByTheNextThreadAndDrawsTheSamePictures
   EXPECT_GE(before.loaded + before.compiled, 1) << "the thread did not adopt the warmed-up renderer";
   ASSERT_TRUE(got.ok()) << got.error().ToString();
   EXPECT_TRUE(*got == *want);
-  // Nothing is waiting any more: the next new thread makes its own renderer, with no programs yet.
+  // Nothing is waiting any more: WaitForPrewarm returns at once, and the next new thread makes
+  // its own renderer, with no programs yet.
+  WaitForPrewarm();
   Renderer::ProgramStats own;
   std::thread([&] {
     auto r = ThreadRenderer();
     if (r.ok()) own = (*r)->program_stats();
   }).join();
   EXPECT_EQ(own.loaded + own.compiled, 0);
+  // A warm-up waited for (as validate does on every way out) is still there to adopt.
+  PrewarmSnapshotRenderer(F().scene.params);
+  WaitForPrewarm();
+  Renderer::ProgramStats after_wait;
+  std::thread([&] {
+    auto r = ThreadRenderer();
+    if (r.ok()) after_wait = (*r)->program_stats();
+  }).join();
+  EXPECT_GE(after_wait.loaded + after_wait.compiled, 1);
 }
 
 TEST(Snapshots, UnwritableFolderIsAnErrorNotACrash) {

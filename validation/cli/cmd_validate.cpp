@@ -71,6 +71,11 @@ int RunValidate(const std::vector<std::string>& argv) {
   // The renderer's one-time cost (OSMesa context, llvmpipe's first JIT) runs on another core
   // while the job loads and decomposes the object (PrewarmThreadRenderer).
   if (args.Has("snapshots")) PrewarmSnapshotRenderer();
+  // Every way out of this function waits for it first (WaitForPrewarm): a warm-up still drawing
+  // while the program's statics are destroyed could use one that is gone.
+  struct WaitOnExit {
+    ~WaitOnExit() { WaitForPrewarm(); }
+  } wait_on_exit;
   std::vector<std::string> notes;
   auto job = MakeValidationJob(in, params, &notes);
   if (!job) return Fail(job.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
