@@ -83,6 +83,17 @@ TEST(Snapshots, SameCameraForEveryFrameAndDeterministic) {
   EXPECT_NE(c, (Rgba8{255, 255, 255, 255}));
 }
 
+// Programs (loaded or compiled) that ThreadRenderer's renderer has in a new thread, before that
+// thread draws anything; -1 when it has none.
+int ProgramsOfANewThreadsRenderer() {
+  int programs = -1;
+  std::thread([&] {
+    auto r = ThreadRenderer();
+    if (r.ok()) programs = (*r)->program_stats().loaded + (*r)->program_stats().compiled;
+  }).join();
+  return programs;
+}
+
 TEST(Snapshots, PrewarmedRendererIsAdoptedByTheNextThreadAndDrawsTheSamePictures) {
   // PrewarmSnapshotRenderer builds a renderer on its own thread and draws one picture with it;
   // the next thread without a renderer adopts it (its programs are already there: nothing is
@@ -106,21 +117,11 @@ TEST(Snapshots, PrewarmedRendererIsAdoptedByTheNextThreadAndDrawsTheSamePictures
   // Nothing is waiting any more: WaitForPrewarm returns at once, and the next new thread makes
   // its own renderer, with no programs yet.
   WaitForPrewarm();
-  Renderer::ProgramStats own;
-  std::thread([&] {
-    auto r = ThreadRenderer();
-    if (r.ok()) own = (*r)->program_stats();
-  }).join();
-  EXPECT_EQ(own.loaded + own.compiled, 0);
+  EXPECT_EQ(ProgramsOfANewThreadsRenderer(), 0);
   // A warm-up waited for (as validate does on every way out) is still there to adopt.
   PrewarmSnapshotRenderer(F().scene.params);
   WaitForPrewarm();
-  Renderer::ProgramStats after_wait;
-  std::thread([&] {
-    auto r = ThreadRenderer();
-    if (r.ok()) after_wait = (*r)->program_stats();
-  }).join();
-  EXPECT_GE(after_wait.loaded + after_wait.compiled, 1);
+  EXPECT_GE(ProgramsOfANewThreadsRenderer(), 1);
 }
 
 TEST(Snapshots, UnwritableFolderIsAnErrorNotACrash) {
