@@ -411,13 +411,7 @@ WorldState BulletWorld::Save() const {
                      c.link = col.m_link;
                      c.p_on_object = object_first ? cp.m_localPointA : cp.m_localPointB;
                      c.p_on_link = object_first ? cp.m_localPointB : cp.m_localPointA;
-                     c.impulse = cp.m_appliedImpulse;
-                     c.lateral1 = cp.m_appliedImpulseLateral1;
-                     c.lateral2 = cp.m_appliedImpulseLateral2;
-                     c.dir1 = cp.m_lateralFrictionDir1;
-                     c.dir2 = cp.m_lateralFrictionDir2;
-                     c.flags = cp.m_contactPointFlags;
-                     c.prev_rhs = cp.m_prevRHS;
+                     c.solver = cp;
                      s.contacts.push_back(c);
                    });
   return s;
@@ -466,14 +460,14 @@ void BulletWorld::Restore(const WorldState& s) {
                      }
                      if (best < 0) return;
                      used[best] = 1;
-                     const SavedContact& c = s.contacts[best];
-                     cp.m_appliedImpulse = c.impulse;
-                     cp.m_appliedImpulseLateral1 = c.lateral1;
-                     cp.m_appliedImpulseLateral2 = c.lateral2;
-                     cp.m_lateralFrictionDir1 = c.dir1;
-                     cp.m_lateralFrictionDir2 = c.dir2;
-                     cp.m_contactPointFlags = c.flags;
-                     cp.m_prevRHS = c.prev_rhs;
+                     const btManifoldPoint& saved = s.contacts[best].solver;
+                     cp.m_appliedImpulse = saved.m_appliedImpulse;
+                     cp.m_appliedImpulseLateral1 = saved.m_appliedImpulseLateral1;
+                     cp.m_appliedImpulseLateral2 = saved.m_appliedImpulseLateral2;
+                     cp.m_lateralFrictionDir1 = saved.m_lateralFrictionDir1;
+                     cp.m_lateralFrictionDir2 = saved.m_lateralFrictionDir2;
+                     cp.m_contactPointFlags = saved.m_contactPointFlags;
+                     cp.m_prevRHS = saved.m_prevRHS;
                    });
 }
 

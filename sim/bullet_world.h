@@ -68,10 +68,10 @@ class SimContext {
 struct SavedContact {
   int link = 0;                        // Bullet link of the hand (-1 base)
   btVector3 p_on_object, p_on_link;    // local points (object body frame, link collider frame)
-  double impulse = 0, lateral1 = 0, lateral2 = 0;  // N s
-  double prev_rhs = 0;                 // the solver's last right-hand side (scales the warm start)
-  btVector3 dir1, dir2;                // lateral friction directions (world)
-  int flags = 0;                       // Bullet contact point flags
+  // The point as the solver left it; Restore takes back its warm start from it: the normal and
+  // lateral impulses (N s), lateral friction directions (world), contact flags and the last
+  // right-hand side (which scales the warm start).
+  btManifoldPoint solver;
 };
 
 struct WorldState {
