@@ -48,10 +48,9 @@ void main() {
 // Per-vertex variant (RenderOptions::per_vertex_lighting): the same Blinn-Phong, hemisphere
 // ambient and lights, evaluated at the vertices (llvmpipe's cost is the per-fragment work, ~4x
 // less this way) for one side of the surface, u_side: +1 the side the normals point to, -1 the
-// other. The fragment shader has one input and only passes it on: llvmpipe JIT-compiles its
-// triangle-setup code per process, and with two inputs (both sides, picked by gl_FrontFacing) that
-// took 11 ms instead of 3 ms. The caller culls the faces of the other side (Render draws an open
-// mesh twice, once per side, each time culling the other).
+// other; the fragment shader only passes the colour on (one input, where two, picked by
+// gl_FrontFacing, cost the vertex stage a second Shade per vertex). The caller culls the faces of
+// the other side (Render draws an open mesh twice, once per side, each time culling the other).
 // GROUND: normal +z, the fade evaluated at the vertices of a tessellated disc; no grid.
 const char* kVertexLitVertexBody = R"(
 layout(location = 0) in vec3 a_pos;

@@ -43,8 +43,8 @@ struct UnitState {
   mutable std::mutex mutex;
   mutable std::vector<std::shared_ptr<SimContext>> contexts;
   mutable double snapshot_seconds = 0;
-  // Last snapshot picture of each trial, for the contact sheet (in memory: small images).
-  mutable std::map<int, Image> last_frames;
+  // The picture of how each trial ended (DecidingSnapshot), for the contact sheet (in memory: small images).
+  mutable std::map<int, Image> sheet_frames;
 };
 
 // Suite "sim" overrides, by name (docs/suite.md); anything else is an error.
@@ -406,7 +406,7 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
         auto shown = ReadPng((fs::path(out_dir) / rec.snapshots[static_cast<size_t>(DecidingSnapshot(rec))]).string());
         if (shown) {
           std::lock_guard<std::mutex> lock(st.mutex);
-          st.last_frames[grasp_id] = std::move(*shown);
+          st.sheet_frames[grasp_id] = std::move(*shown);
         }
       } else {
         rec.snapshot_error = paths.error().ToString();
@@ -433,7 +433,7 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
     std::map<int, Image> frames;
     {
       std::lock_guard<std::mutex> lock(st.mutex);
-      frames = st.last_frames;
+      frames = st.sheet_frames;
     }
     for (const auto& t : trials)
       if (!frames.count(t.grasp_id) && !t.snapshots.empty())
