@@ -347,9 +347,9 @@ TEST(PerVertexLighting, ShadowFallsWhereTheKeyLightProjectsTheCaster) {
              Encoded(scene.ground.rgba, 0.2 + 0.5 * nl), kUnormLevels, "shadows off");
 }
 
-// Mean difference of two same-sized pictures in 8-bit levels (mean over r, g, b) over the pixels
-// where the first is not the white background; *covered counts them.
-double MeanLevelsApart(const Image& a, const Image& b, int* covered) {
+// Summed difference of two same-sized pictures in 8-bit levels (mean over r, g, b) over the
+// pixels where the first is not the white background; *covered counts them.
+double SumLevelsApart(const Image& a, const Image& b, int* covered) {
   double sum = 0;
   *covered = 0;
   for (int y = 0; y < a.height; ++y)
@@ -359,12 +359,14 @@ double MeanLevelsApart(const Image& a, const Image& b, int* covered) {
       ++*covered;
       sum += (std::abs(u.r - v.r) + std::abs(u.g - v.g) + std::abs(u.b - v.b)) / 3.0;
     }
-  return *covered ? sum / *covered : 0;
+  return sum;
 }
 
-// The per-pixel and the per-vertex picture of a scene (iso view, 160x120, no shadows): their
-// MeanLevelsApart; -1 when either fails to render.
-double PerPixelAndPerVertexApart(const RenderScene& scene, int* covered) {
+// The per-pixel and the per-vertex picture of a scene (iso view, 160x120, no shadows).
+struct BothPaths {
+  Expected<Image> pixel, vertex;
+};
+BothPaths RenderBothPaths(const RenderScene& scene) {
   const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
   RenderOptions opt;
   opt.width = 160;
@@ -373,9 +375,7 @@ double PerPixelAndPerVertexApart(const RenderScene& scene, int* covered) {
   auto pixel = R().Render(scene, cam, opt);
   opt.per_vertex_lighting = true;
   auto vertex = R().Render(scene, cam, opt);
-  *covered = 0;
-  if (!pixel.ok() || !vertex.ok()) return -1;
-  return MeanLevelsApart(*pixel, *vertex, covered);
+  return {std::move(pixel), std::move(vertex)};
 }
 
 TEST(PerVertexLighting, LooksLikePerPixelShading) {
@@ -384,13 +384,15 @@ TEST(PerVertexLighting, LooksLikePerPixelShading) {
   RenderScene scene = LitScene();
   scene.items[1].material.rgba[3] = 1;  // opaque ball
   scene.ground.enabled = false;
+  auto [pixel, vertex] = RenderBothPaths(scene);
+  ASSERT_TRUE(pixel.ok() && vertex.ok());
   int covered = 0;
-  const double mean = PerPixelAndPerVertexApart(scene, &covered);
+  const double sum = SumLevelsApart(*pixel, *vertex, &covered);
   ASSERT_GT(covered, 2000);
   // Mean difference over covered pixels, in 8-bit levels (0.4 measured): highlights move, the
   // rest agrees; a wrong light, normal or gamma shifts whole faces by tens of levels.
   constexpr double kMeanLevels = 2;
-  EXPECT_LT(mean, kMeanLevels) << covered;
+  EXPECT_LT(sum / covered, kMeanLevels) << covered;
 }
 
 TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
@@ -417,11 +419,13 @@ TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
   mirrored.X_WM.translation() = Eigen::Vector3d(0.12, 0, 0);
   mirrored.material.rgba = Eigen::Vector4d(0.9, 0.4, 0.2, 1);
   scene.items.push_back(mirrored);
+  auto [pixel, vertex] = RenderBothPaths(scene);
+  ASSERT_TRUE(pixel.ok() && vertex.ok());
   int covered = 0;
-  const double mean = PerPixelAndPerVertexApart(scene, &covered);
+  const double sum = SumLevelsApart(*pixel, *vertex, &covered);
   ASSERT_GT(covered, 2000);
   constexpr double kMeanLevels = 2;  // as LooksLikePerPixelShading: flat faces, highlights aside
-  EXPECT_LT(mean, kMeanLevels) << covered;
+  EXPECT_LT(sum / covered, kMeanLevels) << covered;
   // A box is its own mirror image: mirrored or not, both paths draw the same picture (a mirrored
   // box shaded from within has a dark lid).
   const Camera cam = FrameSphere(SceneBoundingSphere(scene), "iso", 4.0 / 3.0).value();
@@ -438,9 +442,9 @@ TEST(PerVertexLighting, OpenAndMirroredMeshesShadeBothSidesLikePerPixel) {
     auto a = R().Render(plain_scene, cam, opt), b = R().Render(mirrored_scene, cam, opt);
     ASSERT_TRUE(a.ok() && b.ok());
     int box_pixels = 0;
-    const double apart = MeanLevelsApart(*a, *b, &box_pixels);
+    const double apart = SumLevelsApart(*a, *b, &box_pixels);
     ASSERT_GT(box_pixels, 500);
-    EXPECT_LT(apart, 1.0) << "per_vertex " << per_vertex;
+    EXPECT_LT(apart / box_pixels, 1.0) << "per_vertex " << per_vertex;
   }
 }
 
