@@ -13,6 +13,30 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
 
 option(GRASPCHECK_BUILD_TESTS "Build the test suite" ON)
 option(GRASPCHECK_BUILD_BENCH "Build the benchmarks" ON)
+# Hostile-input checking (docs/fuzzing.md). GRASPCHECK_SANITIZE: everything is built with
+# AddressSanitizer + UndefinedBehaviorSanitizer, halting on the first report, and only the
+# loader and parser tests are built (GRASPCHECK_SANITIZE_TESTS in tests/CMakeLists.txt).
+# GRASPCHECK_FUZZ (clang only; implies GRASPCHECK_SANITIZE): the libraries also carry
+# libFuzzer's coverage instrumentation and tests/fuzz builds one fuzzer per input kind.
+option(GRASPCHECK_SANITIZE "ASan + UBSan build of the loader and parser tests" OFF)
+option(GRASPCHECK_FUZZ "libFuzzer targets in tests/fuzz (CC=clang CXX=clang++)" OFF)
+if(GRASPCHECK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPCHECK_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
+  endif()
+  set(GRASPCHECK_SANITIZE ON)
+endif()
+if(GRASPCHECK_SANITIZE)
+  # -O1 keeps stack traces exact and the build short; NDEBUG as in Release, so the code under
+  # test is the code that ships. -fno-sanitize-recover: a UBSan finding is a failure.
+  set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${sanitize_flags} -O1 -DNDEBUG $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(${sanitize_flags})
+  if(GRASPCHECK_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+  set(GRASPCHECK_BUILD_BENCH OFF)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -54,6 +78,7 @@ endif()
 if(GRASPCHECK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/fuzz)
 endif()
 if(GRASPCHECK_BUILD_BENCH)
   add_subdirectory(tests/bench)

@@ -7,6 +7,7 @@ packages=(
   libassimp-dev liburdfdom-dev libosmesa6-dev libqhull-dev libpng-dev libdeflate-dev libstb-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev fonts-dejavu-core
   python3 python3-dev python3-numpy python3-pybind11 pybind11-dev python3-pytest git
+  clang libclang-rt-14-dev llvm-14
 )
 if [ "${GRASPCHECK_WITH_BROWSER:-1}" = 1 ]; then packages+=(chromium); fi
 if [ "${GRASPCHECK_WITH_SLURM:-1}" = 1 ]; then packages+=(slurm-wlm munge); fi

@@ -3,6 +3,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sim/*_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/validation/*_test.cpp)
+# The ASan + UBSan build (GRASPCHECK_SANITIZE, docs/fuzzing.md) builds and runs only the tests of
+# the loaders and parsers (meshes, URDF/profiles, scenes, suites, grasps, contacts, results) and
+# the cheap geometry under them.
+set(GRASPCHECK_SANITIZE_TESTS mesh_io_test mesh_basic_test gripper_test suite_test quality_test contacts_test
+  convex_hull_test epsilon_test mass_properties_test primitives_test shapes_test strings_test inspect_cli_test
+  quality_cli_test trial_outcome_test)
+if(GRASPCHECK_SANITIZE)
+  list(JOIN GRASPCHECK_SANITIZE_TESTS "|" sanitize_names)
+  list(FILTER TEST_SOURCES INCLUDE REGEX "/(${sanitize_names})\\.cpp$")
+endif()
 foreach(src ${TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
