@@ -2,6 +2,7 @@
 # Runs libFuzzer targets for a fixed time (docs/fuzzing.md):
 #   bash .ci/fuzz.sh TARGET SECONDS     one target (mesh, urdf, profile, scene, suite, grasps, trials, results, contacts)
 #   bash .ci/fuzz.sh all SECONDS        every target, SECONDS each, GRASPCHECK_FUZZ_JOBS (default: nproc) at once
+#   bash .ci/fuzz.sh urdf,scene SECONDS  the listed targets
 # Builds the fuzzers (clang, ASan + UBSan + libFuzzer) into build-asan/ if needed, seeds each from
 # tests/fuzz/seeds/TARGET and the repository's own assets and baseline (written into a temporary
 # corpus folder), and prints executions per second. A finding (crash, sanitizer report, escaping
@@ -17,7 +18,7 @@ if [ $# -ne 2 ] || ! [[ "$2" =~ ^[0-9]+$ ]]; then
   exit 2
 fi
 want=$1 seconds=$2
-if [ "$want" = all ]; then run=("${targets[@]}"); else run=("$want"); fi
+if [ "$want" = all ]; then run=("${targets[@]}"); else IFS=, read -r -a run <<< "$want"; fi
 for t in "${run[@]}"; do
   [[ " ${targets[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (targets: ${targets[*]})" >&2; exit 2; }
 done
@@ -26,7 +27,11 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRASPCHECK_FUZZ=ON > "$build.configure.log" 2>&1 ||
     { cat "$build.configure.log"; exit 1; }
 fi
-cmake --build "$build" -j "$(nproc)" --target fuzzers graspcheck > "$build/fuzz-build.log" 2>&1 || { tail -50 "$build/fuzz-build.log"; exit 1; }
+if [ "${GRASPCHECK_FUZZ_NO_BUILD:-0}" != 1 ]; then
+  built=(); for t in "${run[@]}"; do built+=("${t}_fuzzer"); done
+  cmake --build "$build" -j "$(nproc)" --target "${built[@]}" > "$build/fuzz-build.log" 2>&1 ||
+    { tail -50 "$build/fuzz-build.log"; exit 1; }
+fi
 
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/graspcheck-fuzz.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
@@ -45,7 +50,7 @@ make_corpus() {
   case $t in
     mesh)  # the small bundled objects (OBJ, selector 0)
       for f in assets/objects/*.obj; do
-        [ "$(stat -c %s "$f")" -le 8192 ] && seed mesh "$(basename "$f")" 000 "$f"
+        if [ "$(stat -c %s "$f")" -le 8192 ]; then seed mesh "$(basename "$f")" 000 "$f"; fi
       done ;;
     urdf)  # selector 0: parallel_jaw's profile, 1: three_contact's
       seed urdf parallel_jaw.urdf 000 assets/grippers/parallel_jaw.urdf
@@ -54,8 +59,11 @@ make_corpus() {
     scene) for f in assets/scenes/*.json; do seed scene "$(basename "$f")" "" "$f"; done ;;
     suite) for f in assets/suites/*.json; do seed suite "$(basename "$f")" "" "$f"; done ;;
     grasps)  # a grasps.json planned now (selector 0: .json)
-      "$build/graspcheck" plan assets/objects/box.obj --candidates 40 --seed 1 --out "$scratch/plan" > /dev/null 2>&1 &&
-        seed grasps planned.json 000 "$scratch/plan/grasps.json" ;;
+      tool=build/graspcheck; [ -x "$tool" ] || tool=$build/graspcheck  # the ordinary build's, if there is one
+      if [ -x "$tool" ] &&
+         "$tool" plan assets/objects/box.obj --candidates 40 --seed 1 --out "$scratch/plan" > /dev/null 2>&1; then
+        seed grasps planned.json 000 "$scratch/plan/grasps.json"
+      fi ;;
     trials)  # whole records, and a torn last line
       head -n 2 results/baseline/trials.jsonl > "$scratch/corpus/trials/two.jsonl"
       head -n 1 results/baseline/trials.jsonl | head -c 3000 > "$scratch/corpus/trials/torn.jsonl" ;;

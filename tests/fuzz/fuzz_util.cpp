@@ -47,14 +47,15 @@ std::string MakeScratch() {
 
 }  // namespace
 
+// Never destroyed: the exit handler that removes the folder runs after static destructors.
 const std::string& ScratchDir() {
-  static const std::string dir = MakeScratch();
-  return dir;
+  static const std::string* dir = new std::string(MakeScratch());
+  return *dir;
 }
 
 const std::string& WorkDir() {
-  static const std::string dir = ScratchDir() + "/work";
-  return dir;
+  static const std::string* dir = new std::string(ScratchDir() + "/work");
+  return *dir;
 }
 
 void LinkIntoWork(const std::string& asset) {
