@@ -5,7 +5,7 @@
 #include <string>
 
 #include "tests/fuzz/fuzz_util.h"
-#include "validation/results_io.h"
+#include "validation/results_folder.h"
 
 GRASPCHECK_FUZZ_TARGET(results) {
   using namespace graspcheck;

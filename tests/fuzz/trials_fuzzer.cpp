@@ -1,7 +1,7 @@
 // trials.jsonl (one TrialRecord per line, docs/suite.md) on hostile bytes, read through
 // ReadTrialsJsonl as resume, merge, regress and --report-only read it.
 #include "tests/fuzz/fuzz_util.h"
-#include "validation/results_io.h"
+#include "validation/trials_jsonl.h"
 
 GRASPCHECK_FUZZ_TARGET(trials) {
   using namespace graspcheck;
