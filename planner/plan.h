@@ -17,6 +17,7 @@
 #include "planner/mesh_io.h"
 #include "planner/quality.h"
 #include "planner/scene.h"
+#include "planner/settings.h"
 
 namespace graspcheck {
 
@@ -31,8 +32,8 @@ inline QualityParams DefaultPlanQuality() {
 }
 
 struct PlanParams {
-  int candidates = 500;          // frames generated per target
-  uint64_t seed = 1;
+  int candidates = static_cast<int>(settings::kCandidates.default_value);  // frames generated per target
+  uint64_t seed = static_cast<uint64_t>(settings::kSeed.default_value);
   QualityParams quality = DefaultPlanQuality();  // mu (the gripper's friction when <= 0), edges, model;
                                                  // rho <= 0: the problem's rho; COM: the whole object's
   double position_sigma = 0.0;   // m, > 0: Gaussian spread of grasp centres around the COM along the
