@@ -56,6 +56,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2 REQUIRED)  # the command line (validation/cli), header-only
 
 set(GRASPCHECK_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Every library sees headers as "planner/mesh.h", "sim/world.h", ...

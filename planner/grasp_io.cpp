@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -192,10 +193,7 @@ GraspFile MakeGraspFile(const PlanningProblem& problem, const PlanResult& result
                         const std::string& scene_path) {
   GraspFile file;
   auto& info = file.info;
-  info.object_name = problem.object_name;
-  info.object_path = problem.scene.object_path;
-  info.mesh_hash = problem.mesh_hash;
-  info.object_scale = problem.scene.object_scale;
+  info.object = DescribeObject(problem);
   info.scene_path = scene_path;
   info.gripper_name = problem.gripper->profile.name;
   info.gripper_profile = gripper_arg.empty() ? std::string("parallel_jaw") : gripper_arg;
@@ -214,6 +212,81 @@ GraspFile MakeGraspFile(const PlanningProblem& problem, const PlanResult& result
   return file;
 }
 
+json ObjectDescriptionToJson(const ObjectDescription& d) {
+  auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  return json{{"name", d.name},
+              {"path", d.mesh_path},
+              {"mesh_hash", d.mesh_hash},
+              {"scale", d.scale},
+              {"units", d.units},
+              {"mass", optional(d.mass)},
+              {"density", optional(d.density)},
+              {"friction", optional(d.friction)},
+              {"given_center_of_mass", d.p_OScm_O ? Vec(*d.p_OScm_O) : json(nullptr)}};
+}
+
+Expected<ObjectDescription> ObjectDescriptionFromJson(const json& o) {
+  if (!o.is_object()) return Bad("object must be a JSON object");
+  ObjectDescription d;
+  auto text = [&](const char* key, std::string* out) -> Status {
+    if (!o.contains(key) || o[key].is_null()) return Ok{};
+    if (!o[key].is_string()) return Bad(std::string("object.") + key + " must be a string");
+    *out = o[key].get<std::string>();
+    return Ok{};
+  };
+  auto number = [&](const char* key, std::optional<double>* out) -> Status {
+    if (!o.contains(key) || o[key].is_null()) return Ok{};
+    if (!o[key].is_number() || !std::isfinite(o[key].get<double>()) || !(o[key].get<double>() > 0))
+      return Bad(std::string("object.") + key + " must be a positive number or null");
+    *out = o[key].get<double>();
+    return Ok{};
+  };
+  for (auto st : {text("name", &d.name), text("path", &d.mesh_path), text("mesh_hash", &d.mesh_hash),
+                  text("units", &d.units), number("mass", &d.mass), number("density", &d.density),
+                  number("friction", &d.friction)})
+    if (!st) return st.error();
+  std::optional<double> scale;
+  if (auto st = number("scale", &scale); !st) return st.error();
+  d.scale = scale.value_or(1.0);
+  if (o.contains("given_center_of_mass") && !o["given_center_of_mass"].is_null()) {
+    auto com = ReadVec(o["given_center_of_mass"], "object.given_center_of_mass");
+    if (!com) return com.error();
+    d.p_OScm_O = *com;
+  }
+  return d;
+}
+
+ObjectDescription DescribeObject(const PlanningProblem& problem) {
+  ObjectDescription d;
+  d.name = problem.object_name;
+  d.mesh_path = problem.scene.object_path;
+  d.mesh_hash = problem.mesh_hash;
+  d.scale = problem.scene.object_scale;
+  d.units = d.scale == 0.01 ? "cm" : d.scale == 0.001 ? "mm" : "m";
+  return d;
+}
+
+Status CheckObjectHash(const ObjectDescription& d, const std::string& loaded_hash, const std::string& loaded_from) {
+  if (d.mesh_hash.empty() || d.mesh_hash == loaded_hash) return Ok{};
+  char scale[32];
+  std::snprintf(scale, sizeof scale, "%.9g", d.scale);
+  return MakeError(ErrorCode::kUnreadableFormat,
+                   "object_mismatch: " + loaded_from + " at scale " + scale + " (units " + d.units + ") hashes to " + loaded_hash +
+                       ", but the grasps were planned on a mesh hashing to " + d.mesh_hash +
+                       ": another file, or a recorded scale that does not fit the mesh");
+}
+
+namespace {
+json ObjectJson(const GraspFileInfo& i) {
+  json o = ObjectDescriptionToJson(i.object);
+  o["scene"] = i.scene_path;
+  o["center_of_mass"] = Vec(i.p_OScm_O);
+  o["volume"] = i.volume;
+  o["rho"] = i.rho;
+  return o;
+}
+}  // namespace
+
 json GraspFileToJson(const GraspFile& file) {
   const auto& i = file.info;
   json candidates = json::array();
@@ -229,15 +302,7 @@ json GraspFileToJson(const GraspFile& file) {
         {"opening", "m, pad-to-pad distance along the gripper's closing line at q_grasp"},
         {"verdicts", "pass | fail | skipped | not-evaluated"},
         {"ranking", "feasible candidates first by score (rank 0 = best), then the others; rank -1 = infeasible"}}},
-      {"object",
-       {{"name", i.object_name},
-        {"path", i.object_path},
-        {"mesh_hash", i.mesh_hash},
-        {"scale", i.object_scale},
-        {"scene", i.scene_path},
-        {"center_of_mass", Vec(i.p_OScm_O)},
-        {"volume", i.volume},
-        {"rho", i.rho}}},
+      {"object", ObjectJson(i)},
       {"gripper", {{"name", i.gripper_name}, {"profile", i.gripper_profile}, {"joints", i.joint_names}}},
       {"seed", i.seed},
       {"params", i.params},
@@ -277,10 +342,9 @@ Expected<GraspFile> ReadGraspFile(const std::string& path) {
   auto& i = file.info;
   try {
     const json o = j.value("object", json::object());
-    i.object_name = o.value("name", "");
-    i.object_path = o.value("path", "");
-    i.mesh_hash = o.value("mesh_hash", "");
-    i.object_scale = o.value("scale", 1.0);
+    auto object = ObjectDescriptionFromJson(o);
+    if (!object) return Bad(path + ": " + object.error().message);
+    i.object = std::move(*object);
     i.scene_path = o.value("scene", "");
     i.volume = o.value("volume", 0.0);
     i.rho = o.value("rho", 0.0);

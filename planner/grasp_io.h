@@ -3,6 +3,7 @@
 // plus openings), so that `graspcheck validate` can check any planner.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,40 @@ namespace graspcheck {
 
 constexpr int kGraspsFormatVersion = 1;
 
+// The object a grasps.json (and every trial record) is about, so that the next command loads
+// the same object at the same scale without being told, and refuses another. The physical
+// fields are optional: datasets and object URDFs may give them (issue 16); absent, the
+// simulator uses its material settings and the mesh's own uniform-density mass properties.
+struct ObjectDescription {
+  std::string name;
+  std::string mesh_path;                    // as planned (relative paths: to the working folder)
+  std::string mesh_hash;                    // HashMesh of the mesh as loaded at `scale` (metres)
+  double scale = 1.0;                       // loader scale, file units to metres (includes `units`)
+  std::string units = "m";                  // the units given to the planner (m, cm, mm)
+  std::optional<double> mass;               // kg
+  std::optional<double> density;            // kg/m^3
+  std::optional<double> friction;           // pad-object Coulomb mu
+  std::optional<Eigen::Vector3d> p_OScm_O;  // m, a given centre of mass in O
+};
+
+// {"name", "path", "mesh_hash", "scale", "units", "mass", "density", "friction",
+//  "given_center_of_mass"}; absent optionals are null.
+nlohmann::json ObjectDescriptionToJson(const ObjectDescription& d);
+// Errors: kUnreadableFormat (a field of the wrong type, a scale that is not positive).
+Expected<ObjectDescription> ObjectDescriptionFromJson(const nlohmann::json& j);
+
+// The object of a planning problem: name, mesh path, hash and scale; units named from the scale
+// (m, cm, mm; "m" with the scale for any other).
+ObjectDescription DescribeObject(const PlanningProblem& problem);
+
+// The mesh loaded now (its HashMesh at d.scale) against the description: a different hash means
+// another file or another scale than the grasps were planned on.
+// Errors: kUnreadableFormat, message "object_mismatch: ...".
+Status CheckObjectHash(const ObjectDescription& d, const std::string& loaded_hash, const std::string& loaded_from);
+
 // What a grasps.json holds besides the candidates.
 struct GraspFileInfo {
-  std::string object_name;
-  std::string object_path;
-  std::string mesh_hash;
-  double object_scale = 1.0;
+  ObjectDescription object;
   std::string scene_path;           // "" when planned on a bare mesh
   std::string gripper_name;
   std::string gripper_profile;      // profile path as given (bundled name or path)

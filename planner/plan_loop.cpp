@@ -150,3 +150,25 @@ nlohmann::json PlanLoopToJson(const PlanLoopResult& r, const PlanLoopParams& lp)
 }
 
 }  // namespace graspcheck
+
+namespace graspcheck {
+
+PlanResult MergeLoopResult(const PlanLoopResult& looped) {
+  PlanResult result;
+  result.candidates = looped.ranked;
+  result.seconds = looped.seconds;
+  result.params = looped.results.empty() ? nlohmann::json::object() : looped.results.front().params;
+  for (const auto& step : looped.results) {
+    result.counts.generated += step.counts.generated;
+    result.counts.contacts_failed += step.counts.contacts_failed;
+    result.counts.collision_failed += step.counts.collision_failed;
+    result.counts.reachability_failed += step.counts.reachability_failed;
+    result.counts.reachability_skipped += step.counts.reachability_skipped;
+    result.counts.force_closure_failed += step.counts.force_closure_failed;
+    result.counts.feasible += step.counts.feasible;
+  }
+  if (!looped.results.empty()) result.gripper_too_small = looped.results.front().gripper_too_small && !looped.found_feasible;
+  return result;
+}
+
+}  // namespace graspcheck

@@ -76,3 +76,12 @@ Expected<PlanLoopResult> PlanWithDecomposition(const PlanningProblem& problem, c
 nlohmann::json PlanLoopToJson(const PlanLoopResult& result, const PlanLoopParams& loop_params);
 
 }  // namespace graspcheck
+
+namespace graspcheck {
+
+// One PlanResult for grasps.json from a loop: every step's candidates ranked together (the
+// loop's `ranked`), filter counts summed over the steps, the first step's parameters, and
+// gripper_too_small only when the whole object was too wide and nothing was found.
+PlanResult MergeLoopResult(const PlanLoopResult& looped);
+
+}  // namespace graspcheck

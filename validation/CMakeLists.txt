@@ -6,5 +6,5 @@ target_link_libraries(validation PUBLIC sim render planner Threads::Threads)
 # Subcommands register themselves (cli/command.h), so they are compiled into the executable.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(graspcheck ${CLI_SOURCES})
-target_link_libraries(graspcheck PRIVATE validation)
+target_link_libraries(graspcheck PRIVATE validation CLI11::CLI11)
 set_target_properties(graspcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

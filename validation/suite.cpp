@@ -1,4 +1,5 @@
 #include "validation/suite.h"
+#include "validation/bundled_objects.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -112,6 +113,8 @@ Expected<std::vector<SuiteObject>> BundledObjects(const std::string& asset_dir) 
 }
 
 }  // namespace
+
+Expected<std::vector<SuiteObject>> ReadBundledObjects(const std::string& asset_dir) { return BundledObjects(asset_dir); }
 
 uint64_t HashString64(const std::string& text) {
   uint64_t h = 1469598103934665603ull;

@@ -39,58 +39,24 @@ TrialRecord ErrorRecord(const ValidationJob& job, const GraspCandidate& g, const
   return r;
 }
 
-}  // namespace
-
-Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimParams& params,
-                                          std::vector<std::string>* notes) {
-  Scene scene;
-  std::vector<GraspCandidate> grasps;
-  bool from_planner = false;
-  auto file = ReadGraspFile(in.grasps_path);
-  if (file.ok()) {
-    from_planner = true;
-    const GraspFileInfo& info = file->info;
-    if (!info.scene_path.empty()) {
-      auto sc = LoadScene(info.scene_path);
-      if (!sc) return sc.error();
-      scene = *sc;
-    } else {
-      scene = SceneFromMesh(in.object_path.empty() ? info.object_path : in.object_path,
-                            in.object_path.empty() ? info.object_scale : in.object_scale);
-    }
-    scene.gripper = !in.gripper.empty() ? in.gripper : info.gripper_profile;
-    grasps = file->candidates;
-  } else {
-    if (file.error().code == ErrorCode::kFileNotFound) return file.error();
-    auto ext = ReadExternalGrasps(in.grasps_path);
-    if (!ext) return ext.error();
-    if (in.object_path.empty())
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "grasps from another planner name no object: give --object MESH (and --gripper G)");
-    scene = SceneFromMesh(in.object_path, in.object_scale);
-    scene.gripper = in.gripper;
-    grasps = *ext;
-  }
-  if (from_planner && !in.all_candidates) {
-    std::vector<GraspCandidate> eligible;
-    for (auto& g : grasps)
-      if (g.filters.geometric_ok()) eligible.push_back(std::move(g));
-    grasps = std::move(eligible);
-  }
-  if (in.max_grasps >= 0 && static_cast<int>(grasps.size()) > in.max_grasps) grasps.resize(in.max_grasps);
-  auto job = MakeValidationJob(scene, std::move(grasps), in.collision, params, notes);
-  if (job)
-    if (auto bytes = ReadFile(in.grasps_path)) job->grasps_hash = HashStringHex(*bytes);
-  return job;
-}
-
-Expected<ValidationJob> MakeValidationJob(const Scene& scene, std::vector<GraspCandidate> grasps,
-                                          const std::string& collision, const SimParams& params,
-                                          std::vector<std::string>* notes) {
+// The job for `scene` and `grasps`; `planned` (a grasps.json's object, or null) must match the
+// mesh loaded now and fills the material where `params` leave it unset.
+Expected<ValidationJob> BuildJob(const Scene& scene, std::vector<GraspCandidate> grasps, const std::string& collision,
+                                 const SimParams& params, const ObjectDescription* planned,
+                                 std::vector<std::string>* notes) {
   ValidationJob job;
   job.params = params;
   auto problem = MakePlanningProblem(scene, LoadOptions{});
   if (!problem) return problem.error();
+  job.description = DescribeObject(*problem);
+  if (planned) {
+    if (auto st = CheckObjectHash(*planned, problem->mesh_hash, scene.object_path); !st) return st.error();
+    job.description = *planned;
+    MaterialParams& m = job.params.material;
+    if (planned->mass && m.mass_override <= 0) m.mass_override = *planned->mass;
+    if (planned->friction && m.friction < 0) m.friction = *planned->friction;
+    if (planned->density && m.density == MaterialParams{}.density) m.density = *planned->density;
+  }
   if (notes)
     for (const auto& w : problem->warnings) notes->push_back(w);
   job.gripper = problem->gripper;
@@ -115,6 +81,59 @@ Expected<ValidationJob> MakeValidationJob(const Scene& scene, std::vector<GraspC
   job.object_O = problem->object_O;
   job.grasps = std::move(grasps);
   return job;
+}
+
+}  // namespace
+
+Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimParams& params,
+                                          std::vector<std::string>* notes) {
+  Scene scene;
+  std::vector<GraspCandidate> grasps;
+  bool from_planner = false;
+  auto file = ReadGraspFile(in.grasps_path);
+  if (file.ok()) {
+    from_planner = true;
+    const GraspFileInfo& info = file->info;
+    if (!info.scene_path.empty()) {
+      auto sc = LoadScene(info.scene_path);
+      if (!sc) return sc.error();
+      scene = *sc;
+      scene.object_scale = info.object.scale;  // the scale planned at (scene scale x --units)
+    } else {
+      scene = SceneFromMesh(in.object_path.empty() ? info.object.mesh_path : in.object_path,
+                            in.object_path.empty() ? info.object.scale : in.object_scale);
+    }
+    scene.gripper = !in.gripper.empty() ? in.gripper : info.gripper_profile;
+    grasps = file->candidates;
+  } else {
+    if (file.error().code == ErrorCode::kFileNotFound) return file.error();
+    auto ext = ReadExternalGrasps(in.grasps_path);
+    if (!ext) return ext.error();
+    if (in.object_path.empty())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "grasps from another planner name no object: give --object MESH (and --gripper G)");
+    scene = SceneFromMesh(in.object_path, in.object_scale);
+    scene.gripper = in.gripper;
+    grasps = *ext;
+  }
+  if (from_planner && !in.all_candidates) {
+    std::vector<GraspCandidate> eligible;
+    for (auto& g : grasps)
+      if (g.filters.geometric_ok()) eligible.push_back(std::move(g));
+    grasps = std::move(eligible);
+  }
+  if (in.max_grasps >= 0 && static_cast<int>(grasps.size()) > in.max_grasps) grasps.resize(in.max_grasps);
+  auto job = BuildJob(scene, std::move(grasps), in.collision, params, from_planner ? &file->info.object : nullptr, notes);
+  if (!job) return job;
+  if (!from_planner) job->description.units = in.object_units;
+  if (auto bytes = ReadFile(in.grasps_path)) job->grasps_hash = HashStringHex(*bytes);
+  return job;
+}
+
+Expected<ValidationJob> MakeValidationJob(const Scene& scene, std::vector<GraspCandidate> grasps,
+                                          const std::string& collision, const SimParams& params,
+                                          std::vector<std::string>* notes) {
+  return BuildJob(scene, std::move(grasps), collision, params, nullptr, notes);
 }
 
 nlohmann::json ValidationJobIdentity(const ValidationJob& job) {

@@ -14,6 +14,7 @@
 
 #include "planner/error.h"
 #include "planner/grasp.h"
+#include "planner/grasp_io.h"
 #include "planner/gripper.h"
 #include "planner/scene.h"
 #include "sim/simulate.h"
@@ -30,6 +31,7 @@ struct ValidationJob {
   std::vector<std::string> protocols = StandardProtocols();
   TriangleMesh object_O;                   // the object mesh (for snapshots)
   std::string grasps_hash;                 // FNV-1a of the grasps file's bytes (ValidationJobIdentity)
+  ObjectDescription description;           // what the object is (grasps.json's object block)
 };
 
 struct ValidateOptions {
@@ -69,15 +71,19 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
 struct ValidationInputs {
   std::string grasps_path;                 // a grasps.json from `plan`, or other planners' JSON / CSV
   std::string object_path;                 // needed for other planners' grasps (else from the file)
-  double object_scale = 1.0;
+  double object_scale = 1.0;               // with object_path; a grasps.json's own object keeps its scale
+  std::string object_units = "m";          // recorded with object_path
   std::string gripper;                     // bundled name or profile; "" = the file's (or parallel_jaw)
   std::string collision = "acd";           // "acd": decomposition hulls; "hull": one convex hull
   int max_grasps = -1;                     // first N eligible grasps (-1 = all)
   bool all_candidates = false;             // also grasps that failed the planner's geometric filters
 };
 
-// Loads the grasps, the object (as the planner did: same frame, mass properties, rho), the
-// gripper, and builds the collision shape. Errors: kFileNotFound, kUnreadableFormat, loader errors.
+// Loads the grasps, the object (as the planner did: same frame, scale, mass properties, rho),
+// the gripper, and builds the collision shape. A grasps.json's object description fills the
+// material where `params` leave it unset (mass_override <= 0, friction < 0, density at its
+// default). Errors: kFileNotFound, kUnreadableFormat, loader errors, object_mismatch (the mesh
+// loaded now, at the recorded scale, is not the one the grasps were planned on).
 Expected<ValidationJob> MakeValidationJob(const ValidationInputs& inputs, const SimParams& params,
                                           std::vector<std::string>* notes);
 

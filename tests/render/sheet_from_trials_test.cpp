@@ -45,7 +45,7 @@ TEST(SheetFromTrials, PlannedSimulatedAndLaidOut) {
   ASSERT_TRUE(gripper.ok());
   auto shared_gripper = std::make_shared<const GripperModel>(*gripper);
   SimObject object;
-  object.name = file->info.object_name;
+  object.name = file->info.object.name;
   object.mass = ComputeMassProperties(mesh->mesh).value();
   object.shape = SingleHullShape(mesh->mesh, object.mass.volume);
   object.rho = file->info.rho;

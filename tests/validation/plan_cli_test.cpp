@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,7 +46,7 @@ TEST(PlanCliTest, WritesGraspsJsonAndSummary) {
   EXPECT_EQ(file->candidates.size(), 150u);
   EXPECT_EQ(file->info.seed, 3u);
   EXPECT_EQ(file->info.gripper_name, "parallel_jaw");
-  EXPECT_FALSE(file->info.mesh_hash.empty());
+  EXPECT_FALSE(file->info.object.mesh_hash.empty());
   EXPECT_GT(file->info.counts.feasible, 0);
   EXPECT_EQ(file->info.params.value("contact_model", ""), "soft");
   // Round trip: the file re-serialises to the same candidates.
@@ -97,6 +98,69 @@ TEST(PlanCliTest, UnitsAndSameSeedSameFile) {
     // Scaling by 1/1000 after parsing rounds differently from parsing metres: 1e-12 m.
     EXPECT_LT((fa->candidates[i].X_OG.translation() - fb->candidates[i].X_OG.translation()).norm(), 1e-9);
   }
+}
+
+// Issue 12 item 6: the object's units travel in grasps.json. `plan --units mm` then `validate`
+// then `render grasp`, with no unit flags, give the metre box's verdicts; a grasps.json whose
+// recorded scale does not fit its mesh is a named error.
+TEST(PlanCliTest, UnitsTravelFromPlanToValidateAndRender) {
+  auto box = LoadMesh(Asset("objects/box.obj"));
+  ASSERT_TRUE(box.ok());
+  TriangleMesh mm = box->mesh;
+  for (auto& v : mm.vertices) v *= 1000.0;
+  const std::string root = ::testing::TempDir() + "/plan_cli_units";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string mm_path = root + "/box_mm.obj";
+  ASSERT_TRUE(SaveMeshObj(mm, mm_path).ok());
+  const std::string a = root + "/mm", b = root + "/m";
+  ASSERT_EQ(Plan(mm_path + " --units mm -n 60 -o " + a).code, 0);
+  ASSERT_EQ(Plan(Asset("objects/box.obj") + " -n 60 -o " + b).code, 0);
+  auto fa = ReadGraspFile(a + "/grasps.json");
+  ASSERT_TRUE(fa.ok()) << fa.error().ToString();
+  EXPECT_DOUBLE_EQ(fa->info.object.scale, 0.001);
+  EXPECT_EQ(fa->info.object.units, "mm");
+  EXPECT_FALSE(fa->info.object.mass.has_value());  // not given: the simulator's density decides
+  // validate with no unit flag: the same verdicts, grasp by grasp, as the metre box.
+  std::vector<nlohmann::json> trials[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string dir = (k == 0 ? a : b);
+    const CliRun v = testing::RunGraspcheck("validate " + dir + "/grasps.json -n 4 -p close,gravity6 -o " + dir + "/v");
+    ASSERT_EQ(v.code, 0) << v.out;
+    auto text = ReadFile(dir + "/v/trials.jsonl");
+    ASSERT_TRUE(text.ok());
+    std::istringstream lines(*text);
+    for (std::string l; std::getline(lines, l);)
+      if (!l.empty()) trials[k].push_back(nlohmann::json::parse(l));
+  }
+  ASSERT_EQ(trials[0].size(), 4u);
+  ASSERT_EQ(trials[0].size(), trials[1].size());
+  int held = 0;
+  for (size_t i = 0; i < trials[0].size(); ++i) {
+    EXPECT_EQ(trials[0][i]["grasp_id"], trials[1][i]["grasp_id"]);
+    EXPECT_EQ(trials[0][i]["held_all"], trials[1][i]["held_all"]) << i;
+    for (size_t p = 0; p < trials[0][i]["protocols"].size(); ++p)
+      EXPECT_EQ(trials[0][i]["protocols"][p]["outcome"], trials[1][i]["protocols"][p]["outcome"]) << i << " " << p;
+    held += trials[0][i]["held_all"].get<bool>();
+  }
+  EXPECT_GT(held, 0);  // the bug this guards against: every trial "dropped" on a 1000x object
+  auto summary = nlohmann::json::parse(*ReadFile(a + "/v/validate.json"));
+  EXPECT_EQ(summary["object_description"]["units"], "mm");
+  EXPECT_DOUBLE_EQ(summary["object_description"]["scale"].get<double>(), 0.001);
+  // render grasp: the object at its recorded scale, no flags.
+  CliRun r = testing::RunGraspcheck("render grasp " + a + "/grasps.json -W 160 -H 120 -o " + root + "/grasp.png");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(root + "/grasp.png"));
+  // A grasps.json that says the millimetre mesh is in metres: a named error, not 12 drops.
+  auto doc = nlohmann::json::parse(*ReadFile(a + "/grasps.json"));
+  doc["object"]["scale"] = 1.0;
+  ASSERT_TRUE(WriteFileAtomic(a + "/grasps.json", doc.dump()).ok());
+  r = testing::RunGraspcheck("validate " + a + "/grasps.json -n 2 -o " + a + "/v2");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("object_mismatch"), std::string::npos) << r.out;
+  r = testing::RunGraspcheck("render grasp " + a + "/grasps.json -W 160 -H 120 -o " + root + "/bad.png");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("object_mismatch"), std::string::npos) << r.out;
 }
 
 TEST(PlanCliTest, BadInputsExitNonZeroWithClearMessages) {

@@ -1,4 +1,4 @@
-// `graspcheck quality` end to end: the closed-form soft pinch, the default contact model, the
+// `graspcheck quality` end to end: the closed-form soft pinch, the default contact model (soft), the
 // reference flag, and bad inputs giving clear errors with non-zero exit codes.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -88,14 +88,26 @@ TEST_F(QualityCli, SoftPinchMatchesTheClosedForm) {
   EXPECT_NEAR(nlohmann::json::parse(ref.out)["epsilon"].get<double>(), expected, kClosedFormTol);
 }
 
-TEST_F(QualityCli, DefaultModelIsHardPointContact) {
-  const ToolRun r = Run(Write("hard.json", Pinch(0.04, "")));
+// The hard-point pinch, now named explicitly: the default model is the table's soft finger
+// (docs/cli.md), as in plan and the suite (this test used to run with no "model").
+TEST_F(QualityCli, HardPointPinchIsNotForceClosure) {
+  const ToolRun r = Run(Write("hard.json", Pinch(0.04, ", \"model\": \"point\"")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["parameters"]["model"], "point");
   EXPECT_FALSE(j["force_closure"].get<bool>());  // two hard contacts cannot resist torsion
   EXPECT_EQ(j["epsilon"].get<double>(), 0.0);
   EXPECT_EQ(j["wrench_count"], 16);
+}
+
+// No "model": the soft finger, which resists torsion, so the same pinch is force closure.
+TEST_F(QualityCli, DefaultModelIsTheTablesSoftFinger) {
+  const ToolRun r = Run(Write("default.json", Pinch(0.04, "")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["parameters"]["model"], "soft");
+  EXPECT_TRUE(j["force_closure"].get<bool>());
+  EXPECT_EQ(j["wrench_count"], 20);  // 8 cone edges + 2 torsion wrenches per contact
 }
 
 TEST_F(QualityCli, PatchPinchIsForceClosure) {

@@ -6,6 +6,7 @@
 #include "planner/file_io.h"
 #include "sim/calibration.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 namespace {
@@ -13,26 +14,19 @@ namespace {
 constexpr double kSlipTolerance = 0.10;  // issue 4: threshold mass within +-10 % of 2 mu F / g
 
 int RunCalibrate(const std::vector<std::string>& argv) {
-  Args args(argv, {"help"});
-  if (args.Has("help")) {
-    std::printf("usage: graspcheck calibrate [--grip-force N] [--time-step S] [--solver-iterations N] [--out FILE.json]\n"
-                "Checks the simulator against closed-form physics: slip threshold m g = 2 mu F for\n"
-                "mu in {0.3, 0.5, 1.0} (bisected, must be within +-10 %%), a frictionless sphere drops,\n"
-                "a mu = 1 box holds gravity6, a long bar rotates out at low grip force and holds at\n"
-                "high, and free fall follows g t^2 / 2. Exit code 1 when a check fails.\n");
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "grip-force", "time-step", "solver-iterations", "out"}); !u.empty()) return Fail(kExitUsage, u);
   SimParams params;
-  params.world.time_step = args.GetDouble("time-step", params.world.time_step);
-  const double iterations = args.GetDouble("solver-iterations", params.world.solver_iterations);
-  const double F = args.GetDouble("grip-force", 10.0);
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (!(F > 0) || !(params.world.time_step > 0)) return Fail(kExitUsage, "--grip-force and --time-step must be > 0");
-  if (!(iterations >= 1) || iterations != std::floor(iterations) || iterations > 100000)
-    return Fail(kExitUsage, "--solver-iterations must be a whole number >= 1");
-  params.world.solver_iterations = static_cast<int>(iterations);
+  double F = 10.0;
+  std::string out;
+  Parser p("calibrate",
+           "Checks the simulator against closed-form physics: slip threshold m g = 2 mu F for mu in\n"
+           "{0.3, 0.5, 1.0} (bisected, must be within +-10 %), a frictionless sphere drops, a mu = 1 box holds\n"
+           "gravity6, a long bar rotates out at low grip force and holds at high, and free fall follows\n"
+           "g t^2 / 2. Exit code 1 when a check fails.");
+  p.Real("--grip-force", {"grip_force", F, 0.0, true, 1e5, "N", "grip force per finger"}, &F);
+  p.Real("--time-step", settings::kTimeStep, &params.world.time_step);
+  p.Int("--solver-iterations", settings::kSolverIterations, &params.world.solver_iterations);
+  p.Text("-o,--out", &out, "also write the results as JSON", "FILE.json");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
 
   bool all = true;
   nlohmann::json report = {{"time_step", params.world.time_step},
@@ -59,8 +53,8 @@ int RunCalibrate(const std::vector<std::string>& argv) {
     report["checks"].push_back({{"name", c.name}, {"passed", c.passed}, {"expected", c.expected}, {"observed", c.observed}});
   }
   report["passed"] = all;
-  if (args.Has("out"))
-    if (auto st = WriteFileAtomic(args.Get("out"), report.dump(1) + "\n"); !st.ok())
+  if (!out.empty())
+    if (auto st = WriteFileAtomic(out, report.dump(1) + "\n"); !st.ok())
       return Fail(kExitIoError, st.error().ToString());
   std::printf("\ncalibration: %s\n", all ? "all checks pass" : "SOME CHECKS FAIL");
   return all ? kExitOk : kExitFailure;

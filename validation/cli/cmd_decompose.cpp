@@ -11,32 +11,34 @@
 #include "planner/file_io.h"
 #include "planner/mesh_io.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: graspcheck decompose MESH [--lambda L] [--lambda-rel R] [--max-parts K] --out DIR\n"
-    "                            [--concavity midpoint|shortest-path] [--measure hull-depth|bridge-distance|shortest-path]\n"
-    "                            [--criterion smallest-cut|balanced|lookahead]\n"
-    "                            [--family notch|axes] [--lookahead N]\n"
-    "                            [--planes N] [--min-part-share F] [--units mm|cm|m | --scale S] [--score]\n"
-    "       graspcheck decompose --evaluate MESH PARTS.obj... [--units ...] [--samples N] [--grid N] [--json]\n"
+constexpr const char* kAbout =
+    "graspcheck decompose MESH -o DIR, or graspcheck decompose --evaluate MESH PARTS.obj...\n"
     "Approximate convex decomposition (Lien & Amato, as in the seed paper): cuts the notch of highest\n"
     "concavity by the plane of smallest cut surface until every component's concavity <= lambda (m;\n"
     "--lambda-rel is a fraction of the bbox diagonal; the larger applies; default lambda-rel 0.01).\n"
     "Writes DIR/decomposition.json, DIR/component_NNN.obj and DIR/component_NNN_hull.obj.\n"
     "Thin-walled shells (a glass): --family axes --criterion lookahead --lookahead 16 cuts them into staves.\n"
-    "--evaluate scores convex parts against MESH: parts, Hausdorff H (mm, % of diagonal), IoU, time.\n";
+    "--evaluate scores convex parts against MESH: parts, Hausdorff H (mm, % of diagonal), IoU, time.";
 
-Expected<LoadedMesh> Load(const std::string& path, Args& args) {
+// What the command line gives; the ACD and evaluation parameters are filled in place.
+struct DecomposeArgs {
+  std::vector<std::string> inputs;  // MESH, then (with --evaluate) PARTS.obj...
+  std::string out, measure, concavity, criterion, family, units;
+  double scale = 1.0;
+  bool evaluate = false, json = false, score = false;
+  AcdParams acd;
+  EvaluateParams eval;
+};
+
+Expected<LoadedMesh> Load(const std::string& path, const DecomposeArgs& a) {
   LoadOptions options;
-  if (args.Has("units")) {
-    auto s = UnitScale(args.Get("units"));
-    if (!s) return s.error();
-    options.scale = *s;
-  }
-  options.scale *= args.GetDouble("scale", 1.0);
+  if (!a.units.empty()) options.scale = *UnitScale(a.units);
+  options.scale *= a.scale;
   return LoadMesh(path, options);
 }
 
@@ -57,28 +59,24 @@ nlohmann::json ScoreJson(const DecompositionScore& s) {
           {"sample_spacing", s.sample_spacing}, {"seconds", s.seconds}};
 }
 
-int RunEvaluate(Args& args) {
-  const auto& pos = args.positional();
+int RunEvaluate(const DecomposeArgs& args) {
+  const auto& pos = args.inputs;
   if (pos.size() < 2) return Fail(kExitUsage, "decompose --evaluate needs MESH and at least one PARTS.obj");
   auto object = Load(pos[0], args);
   if (!object) return Fail(ExitFor(object.error()), pos[0] + ": " + object.error().ToString());
   std::vector<TriangleMesh> hulls;
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = 1; i < pos.size(); ++i) {
-    LoadOptions options;  // parts are in the object's units: same scale
+    // Parts are in the object's units: the same scale.
     auto part = Load(pos[i], args);
     if (!part) return Fail(ExitFor(part.error()), pos[i] + ": " + part.error().ToString());
     // A file may hold several hulls (one OBJ with many objects): split into connected pieces.
     for (auto& c : ConnectedComponents(part->mesh)) hulls.push_back(std::move(c));
   }
-  EvaluateParams ep;
-  ep.surface_samples = static_cast<int>(args.GetInt("samples", ep.surface_samples));
-  ep.grid_resolution = static_cast<int>(args.GetInt("grid", ep.grid_resolution));
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  auto score = EvaluateDecomposition(object->mesh, hulls, ep);
+  auto score = EvaluateDecomposition(object->mesh, hulls, args.eval);
   if (!score) return Fail(kExitInputError, score.error().ToString());
   (void)t0;
-  if (args.Has("json")) {
+  if (args.json) {
     std::printf("%s\n", ScoreJson(*score).dump(2).c_str());
   } else {
     PrintScore(pos[0], *score);
@@ -87,56 +85,71 @@ int RunEvaluate(Args& args) {
 }
 
 int RunDecompose(const std::vector<std::string>& argv) {
-  Args args(argv, {"help", "evaluate", "json", "score"});
-  if (args.Has("help")) { std::printf("%s", kUsage); return kExitOk; }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "evaluate", "json", "score", "lambda", "lambda-rel", "max-parts", "out", "measure",
-                             "criterion", "concavity", "family", "lookahead", "planes", "min-part-share", "units", "scale", "samples", "grid"});
-      !u.empty()) {
-    return Fail(kExitUsage, u);
-  }
-  if (args.Has("evaluate")) return RunEvaluate(args);
-  if (args.positional().size() != 1) return Fail(kExitUsage, std::string("decompose needs exactly one MESH\n") + kUsage);
-  if (!args.Has("out")) return Fail(kExitUsage, "decompose needs --out DIR");
-  AcdParams params;
-  params.lambda = args.GetDouble("lambda", 0.0);
-  params.lambda_rel = args.GetDouble("lambda-rel", args.Has("lambda") ? 0.0 : 0.01);
-  params.max_parts = static_cast<int>(args.GetInt("max-parts", params.max_parts));
-  params.planes_per_notch = static_cast<int>(args.GetInt("planes", params.planes_per_notch));
-  params.min_part_share = args.GetDouble("min-part-share", params.min_part_share);
-  if (!args.ok()) return Fail(kExitUsage, args.error());
+  DecomposeArgs a;
+  AcdParams& params = a.acd;
+  params.lambda_rel = settings::kLambdaRel.default_value;
+  Parser p("decompose", kAbout);
+  p.Positionals("MESH", &a.inputs, "the mesh (with --evaluate: the mesh, then its convex parts)", 1);
+  p.Text("-o,--out", &a.out, "output folder (required unless --evaluate)", "DIR");
+  p.Flag("--evaluate", &a.evaluate, "score convex parts against MESH");
+  p.Flag("--json", &a.json, "--evaluate: print JSON");
+  p.Flag("--score", &a.score, "also evaluate the decomposition written");
+  p.Real("--lambda", settings::kLambda, &params.lambda);
+  p.Real("--lambda-rel", settings::kLambdaRel, &params.lambda_rel);
+  p.Int("--max-parts", settings::kMaxParts, &params.max_parts,
+        "components at most [1..4096; default " + std::to_string(params.max_parts) + "]");
+  p.Int("--planes", {"planes", params.planes_per_notch, 1, 1000, "", "candidate cut planes per notch"},
+        &params.planes_per_notch);
+  p.Real("--min-part-share", {"min_part_share", params.min_part_share, 0.0, false, 0.5, "",
+                              "smallest share of the volume a cut may leave"},
+         &params.min_part_share);
+  p.Text("--measure", &a.measure, "concavity measure", "hull-depth|bridge-distance|shortest-path");
+  p.Text("--concavity", &a.concavity, "concavity measure (the issue's names)", "midpoint|shortest-path");
+  p.Text("--criterion", &a.criterion, "cut criterion", "smallest-cut|balanced|lookahead");
+  p.Text("--family", &a.family, "cut plane family", "notch|axes");
+  p.Int("--lookahead", {"lookahead", params.lookahead_candidates, 1, 1000, "", "lookahead candidates"},
+        &params.lookahead_candidates);
+  p.Choice("--units", settings::kUnits, &a.units);
+  p.Real("--scale", settings::kScale, &a.scale);
+  p.Int("--samples", {"samples", a.eval.surface_samples, 1, 10000000, "", "--evaluate: surface samples"},
+        &a.eval.surface_samples);
+  p.Int("--grid", {"grid", a.eval.grid_resolution, 4, 1024, "", "--evaluate: voxel grid resolution"},
+        &a.eval.grid_resolution);
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  if (a.evaluate) return RunEvaluate(a);
+  if (a.inputs.size() != 1)
+    return Fail(kExitUsage, "too_many_arguments: decompose needs exactly one MESH (or --evaluate MESH PARTS...)");
+  if (a.out.empty()) return Fail(kExitUsage, "missing_argument: decompose needs --out DIR");
+  if (p.Given("--lambda") && !p.Given("--lambda-rel")) params.lambda_rel = 0.0;
   // --concavity midpoint|shortest-path (the names) or --measure (all of them).
-  std::string measure = args.Get("measure", ConcavityMeasureName(params.measure));
-  if (args.Has("concavity")) {
-    const std::string c = args.Get("concavity");
-    if (c == "midpoint") measure = "bridge-distance";
-    else if (c == "shortest-path") measure = "shortest-path";
-    else return Fail(kExitUsage, "--concavity must be midpoint or shortest-path");
+  std::string measure = a.measure.empty() ? ConcavityMeasureName(params.measure) : a.measure;
+  if (!a.concavity.empty()) {
+    if (a.concavity == "midpoint") measure = "bridge-distance";
+    else if (a.concavity == "shortest-path") measure = "shortest-path";
+    else return Fail(kExitUsage, "bad_value: --concavity must be midpoint or shortest-path");
   }
   if (measure == "hull-depth") params.measure = ConcavityMeasure::kHullDepth;
   else if (measure == "bridge-distance") params.measure = ConcavityMeasure::kBridgeDistance;
   else if (measure == "shortest-path") params.measure = ConcavityMeasure::kShortestPath;
-  else return Fail(kExitUsage, "--measure must be hull-depth, bridge-distance or shortest-path");
-  const std::string criterion = args.Get("criterion", CutCriterionName(params.criterion));
+  else return Fail(kExitUsage, "bad_value: --measure must be hull-depth, bridge-distance or shortest-path");
+  const std::string criterion = a.criterion.empty() ? CutCriterionName(params.criterion) : a.criterion;
   if (criterion == "smallest-cut") params.criterion = CutCriterion::kSmallestCut;
   else if (criterion == "balanced") params.criterion = CutCriterion::kBalanced;
   else if (criterion == "lookahead") params.criterion = CutCriterion::kLookahead;
-  else return Fail(kExitUsage, "--criterion must be smallest-cut, balanced or lookahead");
-  const std::string family = args.Get("family", CutFamilyName(params.family));
+  else return Fail(kExitUsage, "bad_value: --criterion must be smallest-cut, balanced or lookahead");
+  const std::string family = a.family.empty() ? CutFamilyName(params.family) : a.family;
   if (family == "notch") params.family = CutFamily::kNotch;
   else if (family == "axes") params.family = CutFamily::kAxes;
-  else return Fail(kExitUsage, "--family must be notch or axes");
-  params.lookahead_candidates = static_cast<int>(args.GetInt("lookahead", params.lookahead_candidates));
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (params.lookahead_candidates < 1) return Fail(kExitUsage, "--lookahead must be >= 1");
+  else return Fail(kExitUsage, "bad_value: --family must be notch or axes");
 
-  const std::string path = args.positional()[0];
+  const DecomposeArgs& args = a;
+  const std::string path = a.inputs[0];
   auto loaded = Load(path, args);
   if (!loaded) return Fail(ExitFor(loaded.error()), path + ": " + loaded.error().ToString());
   for (const auto& w : loaded->report.warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   auto d = DecomposeConvex(loaded->mesh, params);
   if (!d) return Fail(ExitFor(d.error()), path + ": " + d.error().ToString());
-  const std::string out = args.Get("out");
+  const std::string& out = a.out;
   if (auto st = WriteDecomposition(*d, out, path, HashMesh(loaded->mesh)); !st) return Fail(kExitIoError, st.error().ToString());
   double worst = 0;
   for (int l : d->leaves) worst = std::max(worst, d->nodes[l].concavity);
@@ -144,7 +157,7 @@ int RunDecompose(const std::vector<std::string>& argv) {
               path.c_str(), d->leaves.size(), static_cast<int>(d->iterations.size()), d->seconds, d->lambda_used * 1e3,
               worst * 1e3, d->converged ? "" : ", NOT converged (max-parts or no valid cut)", out.c_str());
   for (const auto& w : d->warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-  if (args.Has("score")) {
+  if (a.score) {
     std::vector<TriangleMesh> hulls;
     for (int l : d->leaves) hulls.push_back(d->nodes[l].hull_O);
     auto score = EvaluateDecomposition(loaded->mesh, hulls, EvaluateParams{});

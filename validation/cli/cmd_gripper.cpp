@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/gripper.h"
+#include "planner/gripper_opening.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 namespace {
@@ -25,36 +27,15 @@ const char* JointTypeName(GripperJoint::Type t) {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-// Pad-to-pad gap along the closing axis for a two-finger gripper (NaN otherwise): the
-// distance between the facing sides of finger 0's and finger 1's pads.
-double Opening(const GripperModel& model, const GripperConfiguration& q) {
-  if (model.profile.fingers.size() != 2) return std::nan("");
-  const auto X_GL = ComputeLinkPoses(model, q);
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-  for (int f = 0; f < 2; ++f) {
-    for (int l : model.profile.fingers[f].pad_link_indices) {
-      for (const LinkGeometry& g : model.links[l].collisions) {
-        for (const auto& v : g.mesh_Geo.vertices) {
-          const double s = model.profile.closing_G.dot(X_GL[l] * (g.X_LGeo * v));
-          lo[f] = std::min(lo[f], s);
-          hi[f] = std::max(hi[f], s);
-        }
-      }
-    }
-  }
-  return std::max(lo[0] - hi[1], lo[1] - hi[0]);
-}
-
 int RunGripper(const std::vector<std::string>& argv) {
-  Args args(argv, {"json", "help"});
-  if (args.Has("help") || args.positional().size() != 1) {
-    std::printf("usage: graspcheck gripper NAME|PROFILE [--json]\n"
-                "Loads a gripper (bundled: parallel_jaw, three_contact, franka_hand) and prints its model.\n");
-    return args.Has("help") ? kExitOk : kExitUsage;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"json", "help"}); !u.empty()) return Fail(kExitUsage, u);
-  auto model = LoadGripper(args.positional()[0]);
+  std::string name;
+  bool json = false;
+  Parser p("gripper", "Loads a gripper (bundled: parallel_jaw, three_contact, franka_hand) and prints its model:\n"
+                      "links, joints, limits, profile, opening and the loader's warnings.");
+  p.Positional("GRIPPER", &name, "bundled gripper name or profile path");
+  p.Flag("--json", &json, "print JSON");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  auto model = LoadGripper(name);
   if (!model.ok()) return Fail(kExitInputError, model.error().ToString());
   const GripperModel& m = *model;
   const GripperConfiguration open = OpenConfiguration(m), closed = ClosedConfiguration(m);
@@ -69,8 +50,8 @@ int RunGripper(const std::vector<std::string>& argv) {
   out["friction"] = m.profile.friction;
   out["pregrasp_distance"] = m.profile.pregrasp_distance;
   out["max_opening"] = m.profile.max_opening;
-  out["opening_open"] = Opening(m, open);
-  out["opening_closed"] = Opening(m, closed);
+  out["opening_open"] = PadOpening(m, open);
+  out["opening_closed"] = PadOpening(m, closed);
   double total_mass = 0;
   for (const GripperLink& l : m.links) {
     size_t triangles = 0;
@@ -96,13 +77,13 @@ int RunGripper(const std::vector<std::string>& argv) {
   for (const FingerSpec& f : m.profile.fingers)
     out["fingers"].push_back({{"joint", f.joint}, {"close_direction", f.close_sign}, {"pad_links", f.pad_links}});
   out["warnings"] = m.warnings;
-  if (args.Has("json")) {
+  if (json) {
     std::printf("%s\n", out.dump(2).c_str());
     return kExitOk;
   }
   std::printf("gripper %s (%s)\n  palm %s, %zu links, %zu joints, %.3f kg\n", m.profile.name.c_str(),
               m.profile.urdf_path.c_str(), m.profile.palm_link.c_str(), m.links.size(), m.joints.size(), total_mass);
-  std::printf("  opening %.4f m open, %.4f m closed; %g N per finger, mu %g\n", Opening(m, open), Opening(m, closed),
+  std::printf("  opening %.4f m open, %.4f m closed; %g N per finger, mu %g\n", PadOpening(m, open), PadOpening(m, closed),
               m.profile.max_grip_force, m.profile.friction);
   for (const GripperJoint& j : m.joints) {
     std::printf("  joint %-22s %-10s %s -> %s", j.name.c_str(), JointTypeName(j.type), m.links[j.parent_link].name.c_str(),

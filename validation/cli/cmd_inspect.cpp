@@ -9,40 +9,31 @@
 #include "planner/mass_properties_robust.h"
 #include "planner/mesh_io.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: graspcheck inspect MESH [--json] [--scale S | --units mm|cm|m]\n"
+constexpr const char* kAbout =
     "Loads MESH (OBJ, STL, PLY, DAE, glTF/GLB, ...), cleans it and prints its topology, the\n"
     "repairs made, warnings and its mass properties for unit density (volume in m^3, centre of\n"
-    "mass, inertia about the centre of mass in the mesh frame, principal moments and axes).\n";
+    "mass, inertia about the centre of mass in the mesh frame, principal moments and axes).";
 
 nlohmann::ordered_json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 int RunInspect(const std::vector<std::string>& argv) {
-  Args args(argv, {"json", "help"});
-  if (args.Has("help")) {
-    std::printf("%s", kUsage);
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"json", "scale", "units", "help"}); !u.empty()) return Fail(kExitUsage, u);
-  if (args.positional().size() != 1) return Fail(kExitUsage, std::string("inspect takes exactly one mesh path\n") + kUsage);
-  if (args.Has("scale") && args.Has("units")) return Fail(kExitUsage, "give either --scale or --units, not both");
+  std::string path, units;
+  bool json = false;
   LoadOptions options;
-  if (args.Has("units")) {
-    const auto scale = UnitScale(args.Get("units"));
-    if (!scale.ok()) return Fail(kExitUsage, scale.error().message);
-    options.scale = *scale;
-  }
-  if (args.Has("scale")) {
-    options.scale = args.GetDouble("scale", 1.0);
-    if (!args.ok()) return Fail(kExitUsage, args.error());
-    if (!std::isfinite(options.scale) || options.scale <= 0) return Fail(kExitUsage, "--scale must be a positive number");
-  }
-  const std::string path = args.positional()[0];
+  Parser p("inspect", kAbout);
+  p.Positional("MESH", &path, "exactly one mesh path");
+  p.Flag("--json", &json, "print JSON");
+  p.Real("--scale", settings::kScale, &options.scale);
+  p.Choice("--units", settings::kUnits, &units);
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  if (p.Given("--scale") && p.Given("--units"))
+    return Fail(kExitUsage, "bad_flag_combination: give either --scale or --units, not both");
+  if (!units.empty()) options.scale = *UnitScale(units);
   const auto loaded = LoadMesh(path, options);
   if (!loaded.ok()) return Fail(kExitInputError, loaded.error().ToString());
   const TriangleMesh& mesh = loaded->mesh;
@@ -79,7 +70,7 @@ int RunInspect(const std::vector<std::string>& argv) {
   j["warnings"] = warnings;
   j["hash"] = HashMesh(mesh);
 
-  if (args.Has("json")) {
+  if (json) {
     std::printf("%s\n", j.dump(2).c_str());
     return kExitOk;
   }

@@ -6,6 +6,7 @@
 #include "planner/gripper.h"
 #include "validation/cli/asset_generators.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 
@@ -21,17 +22,12 @@ const std::map<std::string, AssetGenerator>& AssetGenerators() {
 
 namespace {
 int RunMakeAssets(const std::vector<std::string>& argv) {
-  Args args(argv, {"help"});
-  if (args.Has("help")) {
-    std::printf("usage: graspcheck make-assets [--out DIR] [--only NAME]\n"
-                "Regenerates the bundled objects and grippers (default DIR: the asset folder).\n");
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"out", "only", "help"}); !u.empty()) return Fail(kExitUsage, u);
-  const std::string out = args.Get("out", AssetDirectory());
+  std::string out = AssetDirectory(), only;
+  Parser p("make-assets", "Regenerates the bundled objects and grippers (default DIR: the asset folder).");
+  p.Text("-o,--out", &out, "asset folder to write", "DIR");
+  p.Text("--only", &only, "only this generator (objects, grippers)", "NAME");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (auto st = MakeDirectories(out); !st.ok()) return Fail(kExitIoError, st.error().ToString());
-  const std::string only = args.Get("only");
   int ran = 0;
   for (const auto& [name, generator] : AssetGenerators()) {
     if (!only.empty() && only != name) continue;
@@ -39,7 +35,7 @@ int RunMakeAssets(const std::vector<std::string>& argv) {
     std::printf("make-assets: wrote %s into %s\n", name.c_str(), out.c_str());
     ++ran;
   }
-  if (ran == 0) return Fail(kExitUsage, "no asset generator named '" + only + "'");
+  if (ran == 0) return Fail(kExitUsage, "bad_value: no asset generator named '" + only + "'");
   return kExitOk;
 }
 }  // namespace

@@ -2,32 +2,33 @@
 #include <cstdio>
 
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 #include "validation/merge.h"
 
 namespace graspcheck::cli {
 namespace {
 
 int RunMerge(const std::vector<std::string>& argv) {
-  Args args(argv, {"help", "allow-missing"});
-  if (args.Has("help") || args.positional().empty() || !args.Has("out")) {
-    std::printf("usage: graspcheck merge --out DIR SHARD_DIR... [--allow-missing]\n\n"
-                "Combines the results folders of `graspcheck run --shard K/N` into DIR, identical to an\n"
-                "unsharded run of the same suite (apart from wall times). Every shard 0..N-1 must be\n"
-                "given once unless --allow-missing.\n");
-    return args.Has("help") ? kExitOk : kExitUsage;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "out", "allow-missing"}); !u.empty()) return Fail(kExitUsage, u);
+  std::vector<std::string> shards;
+  std::string out;
   MergeOptions options;
-  options.allow_missing = args.Has("allow-missing");
-  auto r = MergeResultFolders(args.positional(), args.Get("out"), options);
+  Parser p("merge",
+           "Combines the results folders of `graspcheck run --shard K/N` into DIR, identical to an unsharded\n"
+           "run of the same suite (apart from wall times). Every shard 0..N-1 must be given once unless\n"
+           "--allow-missing.");
+  p.Positionals("SHARD_DIR", &shards, "the shards' results folders", 1);
+  p.Text("-o,--out", &out, "merged results folder (required)", "DIR");
+  p.Flag("--allow-missing", &options.allow_missing, "merge even when some shards are missing");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  if (out.empty()) return Fail(kExitUsage, "missing_argument: merge needs --out DIR");
+  auto r = MergeResultFolders(shards, out, options);
   if (!r) {
     const ErrorCode c = r.error().code;
     return Fail(c == ErrorCode::kIoError ? kExitIoError : c == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
                 r.error().ToString());
   }
-  std::printf("merge: %zu shard(s), %zu units, %zu trials -> %s\n", args.positional().size(), r->units.size(),
-              r->trials.size(), args.Get("out").c_str());
+  std::printf("merge: %zu shard(s), %zu units, %zu trials -> %s\n", shards.size(), r->units.size(), r->trials.size(),
+              out.c_str());
   return kExitOk;
 }
 

@@ -1,164 +1,48 @@
 // graspcheck quality CONTACTS.json [--reference] [--no-volume]: every wrench-space metric for
 // contacts the user gives (conventions: docs/metrics.md).
-#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
-#include "planner/epsilon.h"
-#include "planner/quality.h"
+#include "planner/file_io.h"
+#include "planner/quality_input.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 
 namespace graspcheck::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: graspcheck quality CONTACTS.json [--reference] [--no-volume]\n"
+constexpr const char* kAbout =
+    "Prints every wrench-space metric of the contacts in CONTACTS.json as JSON: force_closure, epsilon\n"
+    "(Ferrari-Canny L1), epsilon_inf, volume, sigma_min and the parameters used.\n"
     "CONTACTS.json: {\"mu\": 0.5, \"edges\": 8, \"com\": [x,y,z], \"rho\": 0.05,\n"
     "                \"model\": \"point\"|\"soft\"|\"patch\", \"torsional\": 0.01,\n"
     "                \"contacts\": [{\"position\": [x,y,z], \"normal\": [x,y,z], \"finger\": 0, \"weight\": 1}]}\n"
     "Units: metres. normal is the object's INWARD unit normal. Required: mu, com, rho, contacts\n"
-    "(each with position and normal). Defaults: edges 8, model point (hard finger with Coulomb\n"
-    "friction), torsional 0.01 m (soft model only), finger = contact index, weight 1 (patch model:\n"
-    "contacts of one finger share its normal force in proportion to weight).\n"
-    "Prints JSON: force_closure, epsilon (Ferrari-Canny L1), epsilon_inf, volume, sigma_min and the\n"
-    "parameters used. --reference computes epsilon and volume from the full qhull hull instead of the fast\n"
-    "path; --no-volume skips the (slower) hull volume.\n";
-
-// Reads a finite number; `what` names the field in the error.
-Expected<double> Number(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_number()) return MakeError(ErrorCode::kInvalidArgument, what + " must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) return MakeError(ErrorCode::kNonFiniteValue, what + " is not finite");
-  return v;
-}
-
-Expected<Eigen::Vector3d> Vector3(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 3) return MakeError(ErrorCode::kInvalidArgument, what + " must be an array of 3 numbers");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    Expected<double> x = Number(j[i], what + "[" + std::to_string(i) + "]");
-    if (!x) return x.error();
-    v(i) = *x;
-  }
-  return v;
-}
-
-struct QualityInput {
-  QualityParams params;
-  std::vector<Contact> contacts;
-};
-
-Expected<QualityInput> ParseInput(const nlohmann::json& j) {
-  auto missing = [](const std::string& f) { return MakeError(ErrorCode::kInvalidArgument, "missing field \"" + f + "\""); };
-  if (!j.is_object()) return MakeError(ErrorCode::kInvalidArgument, "top level must be a JSON object");
-  for (const char* f : {"mu", "com", "rho", "contacts"})
-    if (!j.contains(f)) return missing(f);
-  QualityInput in;
-  Expected<double> mu = Number(j["mu"], "mu");
-  if (!mu) return mu.error();
-  in.params.mu = *mu;
-  Expected<double> rho = Number(j["rho"], "rho");
-  if (!rho) return rho.error();
-  in.params.rho = *rho;
-  Expected<Eigen::Vector3d> com = Vector3(j["com"], "com");
-  if (!com) return com.error();
-  in.params.p_OScm_O = *com;
-  if (j.contains("edges")) {
-    if (!j["edges"].is_number_integer()) return MakeError(ErrorCode::kInvalidArgument, "edges must be an integer");
-    in.params.edges = j["edges"].get<int>();
-  }
-  if (j.contains("model")) {
-    if (!j["model"].is_string()) return MakeError(ErrorCode::kInvalidArgument, "model must be a string");
-    Expected<ContactModel> model = ParseContactModel(j["model"].get<std::string>());
-    if (!model) return model.error();
-    in.params.model = *model;
-  }
-  if (j.contains("torsional")) {
-    Expected<double> t = Number(j["torsional"], "torsional");
-    if (!t) return t.error();
-    in.params.torsional_coefficient = *t;
-  }
-  const nlohmann::json& cs = j["contacts"];
-  if (!cs.is_array() || cs.empty()) return MakeError(ErrorCode::kInvalidArgument, "contacts must be a non-empty array");
-  for (size_t i = 0; i < cs.size(); ++i) {
-    const std::string which = "contacts[" + std::to_string(i) + "]";
-    const nlohmann::json& c = cs[i];
-    if (!c.is_object()) return MakeError(ErrorCode::kInvalidArgument, which + " must be an object");
-    if (!c.contains("position")) return missing(which + ".position");
-    if (!c.contains("normal")) return missing(which + ".normal");
-    Contact contact;
-    Expected<Eigen::Vector3d> p = Vector3(c["position"], which + ".position");
-    if (!p) return p.error();
-    Expected<Eigen::Vector3d> n = Vector3(c["normal"], which + ".normal");
-    if (!n) return n.error();
-    contact.p_OC_O = *p;
-    contact.nhat_C_O = *n;
-    contact.finger = static_cast<int>(i);
-    if (c.contains("finger")) {
-      if (!c["finger"].is_number_integer()) return MakeError(ErrorCode::kInvalidArgument, which + ".finger must be an integer");
-      contact.finger = c["finger"].get<int>();
-    }
-    if (c.contains("weight")) {
-      Expected<double> w = Number(c["weight"], which + ".weight");
-      if (!w) return w.error();
-      contact.weight = *w;
-    }
-    in.contacts.push_back(contact);
-  }
-  return in;
-}
-
-nlohmann::ordered_json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+    "(each with position and normal). Defaults: edges 8, model soft (the table in docs/cli.md),\n"
+    "torsional 0.01 m (soft model only), finger = contact index, weight 1 (patch model: contacts of one\n"
+    "finger share its normal force in proportion to weight).";
 
 int RunQuality(const std::vector<std::string>& argv) {
-  Args args(argv, {"reference", "no-volume", "help"});
-  if (args.Has("help")) {
-    std::printf("%s", kUsage);
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"reference", "no-volume", "help"}); !u.empty()) return Fail(kExitUsage, u);
-  if (args.positional().size() != 1) return Fail(kExitUsage, std::string("quality takes exactly one JSON file\n") + kUsage);
-  const std::string path = args.positional()[0];
-  std::ifstream file(path);
-  if (!file) return Fail(kExitInputError, "file_not_found: cannot open " + path);
-  std::stringstream text;
-  text << file.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    return Fail(kExitInputError, "unreadable_format: " + path + " is not valid JSON: " + e.what());
-  }
-  Expected<QualityInput> in = ParseInput(j);
+  std::string path;
+  bool reference = false, no_volume = false;
+  Parser p("quality", kAbout);
+  p.Positional("CONTACTS", &path, "contacts JSON file");
+  p.Flag("--reference", &reference, "epsilon and volume from the full qhull hull instead of the fast path");
+  p.Flag("--no-volume", &no_volume, "skip the (slower) 6-D hull volume");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  auto text = ReadFile(path);
+  if (!text) return Fail(kExitInputError, "file_not_found: cannot open " + path);
+  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return Fail(kExitInputError, "unreadable_format: " + path + " is not valid JSON");
+  Expected<QualityInput> in = QualityInputFromJson(j);
   if (!in) return Fail(kExitInputError, path + ": " + in.error().ToString());
-  in->params.use_reference_epsilon = args.Has("reference");
-  in->params.compute_volume = !args.Has("no-volume");
+  in->params.use_reference_epsilon = reference;
+  in->params.compute_volume = !no_volume;
   Expected<GraspQuality> q = EvaluateGraspQuality(in->contacts, in->params);
   if (!q) return Fail(kExitInputError, path + ": " + q.error().ToString());
-  const QualityParams& p = in->params;
-  nlohmann::ordered_json out;
-  out["force_closure"] = q->force_closure;
-  out["epsilon"] = q->epsilon;
-  out["epsilon_inf"] = q->epsilon_inf;
-  out["volume"] = p.compute_volume ? nlohmann::ordered_json(q->volume) : nlohmann::ordered_json(nullptr);
-  out["sigma_min"] = q->sigma_min;
-  out["facet_centrality"] = nullptr;  // needs the mesh the contacts lie on; not part of this input
-  out["wrench_count"] = q->wrench_count;
-  out["epsilon_method"] = p.use_reference_epsilon ? "qhull" : "fast";
-  out["parameters"] = {{"mu", p.mu},
-                       {"edges", p.edges},
-                       {"model", ContactModelName(p.model)},
-                       {"torsional", p.torsional_coefficient},
-                       {"rho", p.rho},
-                       {"com", Vec(p.p_OScm_O)}};
-  out["contacts"] = in->contacts.size();
-  out["conventions"] = "docs/metrics.md";
-  std::printf("%s\n", out.dump(2).c_str());
+  std::printf("%s\n", QualityReportJson(*in, *q).dump(2).c_str());
   return kExitOk;
 }
 

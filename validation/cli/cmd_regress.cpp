@@ -4,6 +4,7 @@
 
 #include "planner/file_io.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 #include "validation/regress.h"
 
 namespace graspcheck::cli {
@@ -11,34 +12,31 @@ namespace {
 namespace fs = std::filesystem;
 
 int RunRegress(const std::vector<std::string>& argv) {
-  Args args(argv, {"help", "fail-on-timing"});
-  if (args.Has("help") || args.positional().size() != 2) {
-    std::printf(
-        "usage: graspcheck regress BASELINE_DIR CURRENT_DIR [--out DIR] [--metric-rtol R] [--empirical-rtol R]\n"
-        "                          [--alpha A] [--timing-ratio X] [--fail-on-timing]\n\n"
-        "Compares two results folders grasp by grasp: verdict flips, metric drifts, per-object success\n"
-        "rate (Fisher exact test) and timing. Writes regress.md and regress.html into --out (default\n"
-        "CURRENT_DIR). Exit code 1 on a regression, 0 otherwise.\n");
-    return args.Has("help") ? kExitOk : kExitUsage;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "out", "metric-rtol", "empirical-rtol", "alpha", "timing-ratio", "fail-on-timing"});
-      !u.empty())
-    return Fail(kExitUsage, u);
+  std::string bdir, cdir, out;
   RegressTolerances tol;
-  tol.metric_relative = args.GetDouble("metric-rtol", tol.metric_relative);
-  tol.empirical_relative = args.GetDouble("empirical-rtol", tol.empirical_relative);
-  tol.alpha = args.GetDouble("alpha", tol.alpha);
-  tol.timing_ratio = args.GetDouble("timing-ratio", tol.timing_ratio);
-  tol.fail_on_timing = args.Has("fail-on-timing");
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  const std::string bdir = args.positional()[0], cdir = args.positional()[1];
+  Parser p("regress",
+           "Compares two results folders grasp by grasp: verdict flips, metric drifts, per-object success\n"
+           "rate (Fisher exact test) and timing. Writes regress.md and regress.html into --out (default\n"
+           "CURRENT_DIR). Exit code 1 on a regression, 0 otherwise.");
+  p.Positional("BASELINE_DIR", &bdir, "the baseline results folder");
+  p.Positional("CURRENT_DIR", &cdir, "the results folder to check");
+  p.Text("-o,--out", &out, "where regress.md and regress.html go (default CURRENT_DIR)", "DIR");
+  p.Real("--metric-rtol", {"metric_rtol", tol.metric_relative, 0.0, false, 1e6, "", "relative drift of an analytic metric"},
+         &tol.metric_relative);
+  p.Real("--empirical-rtol", {"empirical_rtol", tol.empirical_relative, 0.0, false, 1e6, "",
+                              "relative drift of the empirical epsilon"},
+         &tol.empirical_relative);
+  p.Real("--alpha", {"alpha", tol.alpha, 0.0, true, 1.0, "", "significance of the success-rate test"}, &tol.alpha);
+  p.Real("--timing-ratio", {"timing_ratio", tol.timing_ratio, 0.0, true, 1e6, "", "slow-down counted as a timing change"},
+         &tol.timing_ratio);
+  p.Flag("--fail-on-timing", &tol.fail_on_timing, "a timing change is a regression");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  if (out.empty()) out = cdir;
   auto base = LoadResultsFolder(bdir);
   if (!base) return Fail(kExitInputError, "baseline: " + base.error().ToString());
   auto cur = LoadResultsFolder(cdir);
   if (!cur) return Fail(kExitInputError, "current: " + cur.error().ToString());
   const RegressReport rep = CompareRuns(*base, *cur, tol);
-  const std::string out = args.Get("out", cdir);
   if (auto s = MakeDirectories(out); !s) return Fail(kExitIoError, s.error().ToString());
   const std::string md = RegressMarkdown(rep, bdir, cdir);
   if (auto s = WriteFileAtomic((fs::path(out) / "regress.md").string(), md); !s) return Fail(kExitIoError, s.error().ToString());

@@ -29,6 +29,7 @@
 #include "render/snapshots.h"
 #include "sim/trial.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 #include "validation/trial_verdict.h"
 #include "validation/trials_jsonl.h"
 
@@ -37,7 +38,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kUsage = R"(usage: graspcheck render KIND INPUT... --out FILE.png [options]
+const char* kUsage = R"(usage: graspcheck render KIND INPUT... -o FILE.png [options]   (graspcheck render KIND -h: every flag)
 
 kinds:
   object MESH               the mesh, shaded
@@ -57,18 +58,6 @@ kinds:
                             (deciding, the default: the picture at the end of the protocol
                             that decided the trial's outcome, as its caption says)
 
-options:
-  --out FILE.png            output image (required)
-  --width W --height H      pixels (default 1200 x 900)
-  --dpi D                   resolution written into the PNG (pHYs), default 300
-  --view V                  front, back, side, left, top, bottom or iso (default iso)
-  --camera ex,ey,ez,tx,ty,tz[,ux,uy,uz[,fov]]   explicit camera (eye, target, up; metres)
-  --scale S | --units mm|cm|m                   mesh units (default metres)
-  --samples N               MSAA samples, 1..4 (default 4)
-  --supersample K           render K times larger and filter down (default 2)
-  --transparent             transparent background
-  --no-shadows, --no-ground
-  --compression L           PNG zlib level 0..9 (default 9)
 )";
 
 struct Common {
@@ -81,32 +70,88 @@ struct Common {
   LoadOptions load;
 };
 
-int ParseCommon(Args& a, Common* c) {
-  c->out = a.Get("out");
-  if (c->out.empty()) return Fail(kExitUsage, "render: --out FILE.png is required");
-  c->options.width = static_cast<int>(a.GetInt("width", 1200));
-  c->options.height = static_cast<int>(a.GetInt("height", 900));
-  c->options.msaa_samples = static_cast<int>(a.GetInt("samples", 4));
-  c->options.supersample = static_cast<int>(a.GetInt("supersample", 2));
-  c->options.transparent_background = a.Has("transparent");
-  c->options.shadows = !a.Has("no-shadows");
-  c->ground = !a.Has("no-ground");
-  c->png.dpi = a.GetDouble("dpi", 300);
-  c->png.compression_level = static_cast<int>(a.GetInt("compression", 9));
-  c->view = a.Get("view", "iso");
-  c->camera_spec = a.Get("camera");
-  if (a.Has("units")) {
-    auto s = UnitScale(a.Get("units"));
-    if (!s) return Fail(kExitUsage, s.error().ToString());
-    c->load.scale = *s;
+// Every flag of every kind; each kind declares the ones it reads (DeclareFlags).
+struct RenderArgs {
+  std::vector<std::string> pos;
+  Common c;
+  std::string units;
+  bool transparent = false, no_shadows = false, no_ground = false, no_hulls = false;
+  double hull_alpha = 0.22;
+  double lambda = 0;
+  int max_parts = 16;
+  std::string opening = "open";
+  int index = 0;
+  double gripper_alpha = 0;  // default per kind
+  std::string gripper, mesh, grasps, title, snapshot = "deciding";
+  int columns = static_cast<int>(settings::kColumns.default_value);
+  int cell_width = static_cast<int>(settings::kCellWidth.default_value);
+  bool scale_given = false, lambda_given = false, gripper_alpha_given = false;
+};
+
+void DeclareFlags(const std::string& kind, Parser& p, RenderArgs& a) {
+  Common& c = a.c;
+  c.options.width = static_cast<int>(settings::kWidth.default_value);
+  c.options.height = static_cast<int>(settings::kHeight.default_value);
+  c.options.msaa_samples = static_cast<int>(settings::kSamples.default_value);
+  c.options.supersample = static_cast<int>(settings::kSupersample.default_value);
+  c.png.dpi = settings::kDpi.default_value;
+  c.png.compression_level = static_cast<int>(settings::kCompression.default_value);
+  p.Positionals("INPUT", &a.pos, "the kind's input (see graspcheck render -h)");
+  p.Text("-o,--out", &c.out, "output image (required)", "FILE.png");
+  p.Int("-W,--width", settings::kWidth, &c.options.width);
+  p.Int("-H,--height", settings::kHeight, &c.options.height);
+  p.Real("--dpi", settings::kDpi, &c.png.dpi);
+  p.Text("--view", &c.view, "front, back, side, left, top, bottom or iso [default iso]", "V");
+  p.Text("--camera", &c.camera_spec, "explicit camera: eye, target, up (metres), fov", "ex,ey,ez,tx,ty,tz[,ux,uy,uz[,fov]]");
+  p.Real("--scale", settings::kScale, &c.load.scale, "mesh units to metres (default: metres, or the grasps.json's scale)");
+  p.Choice("--units", settings::kUnits, &a.units);
+  p.Int("--samples", settings::kSamples, &c.options.msaa_samples);
+  p.Int("--supersample", settings::kSupersample, &c.options.supersample);
+  p.Flag("--transparent", &a.transparent, "transparent background");
+  p.Flag("--no-shadows", &a.no_shadows, "no shadows");
+  p.Flag("--no-ground", &a.no_ground, "no ground plane");
+  p.Int("--compression", settings::kCompression, &c.png.compression_level);
+  if (kind == "decomposition") {
+    p.Flag("--no-hulls", &a.no_hulls, "components only");
+    p.Real("--hull-alpha", {"hull_alpha", a.hull_alpha, 0.0, false, 1.0, "", "hull shell opacity"}, &a.hull_alpha);
+    p.Real("--lambda", settings::kLambda, &a.lambda);
+    p.Int("--max-parts", settings::kMaxParts, &a.max_parts, "components at most [1..4096; default 16]");
   }
-  c->load.scale = a.GetDouble("scale", c->load.scale);
-  if (!a.ok()) return Fail(kExitUsage, a.error());
-  if (c->options.width <= 0 || c->options.height <= 0)
-    return Fail(kExitUsage, "render: --width and --height must be positive");
-  if (c->options.supersample < 1 || c->options.supersample > 8) return Fail(kExitUsage, "render: --supersample must be 1..8");
-  if (c->png.dpi < 0) return Fail(kExitUsage, "render: --dpi must be positive");
-  if (!NamedViewDirection(c->view)) return Fail(kExitUsage, NamedViewDirection(c->view).error().message);
+  if (kind == "gripper") p.Text("--opening", &a.opening, "open, closed or a fraction 0..1 [default open]", "open|closed|F");
+  if (kind == "grasp" || kind == "scene") {
+    p.Int("-i,--index", {"index", 0, 0, INT32_MAX, "", "candidate in file order (0 = best)"}, &a.index);
+    p.Real("--gripper-alpha", {"gripper_alpha", 0.45, 0.0, false, 1.0, "", "gripper opacity (grasp 0.45, scene 1)"},
+           &a.gripper_alpha);
+    p.Text("-g,--gripper", &a.gripper, "draw this gripper instead of the file's", "G");
+  }
+  if (kind == "grasp") p.Text("--mesh", &a.mesh, "the object mesh instead of the file's", "MESH");
+  if (kind == "scene" || kind == "sheet") p.Text("--grasps", &a.grasps, "a grasps.json", "GRASPS.json");
+  if (kind == "sheet") {
+    p.Int("--columns", settings::kColumns, &a.columns);
+    p.Int("--cell-width", settings::kCellWidth, &a.cell_width);
+    p.Text("--title", &a.title, "sheet title", "TEXT");
+    p.Text("--snapshot", &a.snapshot, "which picture of a trial: deciding (default), first or last", "deciding|first|last");
+  }
+}
+
+// After parsing: the flags that combine.
+int FinishCommon(const Parser& p, RenderArgs* a) {
+  Common& c = a->c;
+  if (c.out.empty()) return Fail(kExitUsage, "missing_argument: render needs --out FILE.png");
+  c.options.transparent_background = a->transparent;
+  c.options.shadows = !a->no_shadows;
+  c.ground = !a->no_ground;
+  a->scale_given = p.Given("--scale") || p.Given("--units");
+  if (!a->units.empty()) c.load.scale *= *UnitScale(a->units);
+  a->lambda_given = p.Given("--lambda");
+  a->gripper_alpha_given = p.Given("--gripper-alpha");
+  const double pixels = static_cast<double>(c.options.width) * c.options.height * c.options.supersample *
+                        c.options.supersample;
+  if (pixels > static_cast<double>(settings::kMaxRenderPixels.max))
+    return Fail(kExitUsage, "bad_value: the image is too large: --width x --height x --supersample^2 is " +
+                                std::to_string(static_cast<long long>(pixels)) + " pixels, more than " +
+                                std::to_string(settings::kMaxRenderPixels.max));
+  if (!NamedViewDirection(c.view)) return Fail(kExitUsage, "bad_value: " + NamedViewDirection(c.view).error().message);
   return kExitOk;
 }
 
@@ -200,17 +245,17 @@ void FindDecompositionFiles(const fs::path& dir, std::vector<std::string>* compo
   }
 }
 
-int RenderDecomposition(const std::vector<std::string>& pos, Args& a, const Common& c, bool hulls_on, double hull_alpha) {
+int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c, bool hulls_on,
+                        double hull_alpha) {
   if (pos.size() != 1) return Fail(kExitUsage, "render decomposition: give decompose's output folder or a mesh");
   std::vector<std::shared_ptr<const TriangleMesh>> comps, hulls;
   if (!fs::is_directory(pos[0])) {
     auto mesh = Load(pos[0], c.load);
     if (!mesh) return InputError(mesh.error());
     AcdParams params;
-    params.lambda = a.GetDouble("lambda", 0.0);
-    params.lambda_rel = a.Has("lambda") ? 0.0 : 0.02;
-    params.max_parts = static_cast<int>(a.GetInt("max-parts", 16));
-    if (!a.ok()) return Fail(kExitUsage, a.error());
+    params.lambda = a.lambda;
+    params.lambda_rel = a.lambda_given ? 0.0 : 0.02;
+    params.max_parts = a.max_parts;
     auto d = DecomposeConvex(**mesh, params);
     if (!d) return InputError(d.error());
     for (int leaf : d->leaves) {
@@ -243,19 +288,21 @@ int RenderDecomposition(const std::vector<std::string>& pos, Args& a, const Comm
   return RenderAndWrite(std::move(scene), c);
 }
 
-int RenderGripper(const std::vector<std::string>& pos, Args& a, const Common& c) {
+int RenderGripper(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
   if (pos.size() > 1) return Fail(kExitUsage, "render gripper: give at most one gripper name or profile");
   auto model = LoadGripper(pos.empty() ? "parallel_jaw" : pos[0]);
   if (!model) return InputError(model.error());
   for (const auto& w : model->warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-  const std::string opening = a.Get("opening", "open");
+  const std::string& opening = a.opening;
   const GripperConfiguration q_open = OpenConfiguration(*model), q_closed = ClosedConfiguration(*model);
   GripperConfiguration q = q_open;
   if (opening == "closed") {
     q = q_closed;
   } else if (opening != "open") {
-    const double f = a.GetDouble("opening", 1.0);
-    if (!a.ok() || f < 0 || f > 1) return Fail(kExitUsage, "render gripper: --opening is open, closed or a fraction 0..1");
+    char* end = nullptr;
+    const double f = std::strtod(opening.c_str(), &end);
+    if (opening.empty() || *end != '\0' || !(f >= 0 && f <= 1))
+      return Fail(kExitUsage, "bad_value: render gripper: --opening is open, closed or a fraction 0..1, got '" + opening + "'");
     q = q_closed + f * (q_open - q_closed);
   }
   const GripperVisual visual = BuildGripperVisual(*model);
@@ -303,18 +350,16 @@ std::string ResolveNextTo(const std::string& base_file, const std::string& path)
   return fs::exists(p) ? p.string() : path;
 }
 
-int RenderGraspFigure(const std::vector<std::string>& pos, Args& a, const Common& c) {
+int RenderGraspFigure(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
   if (pos.size() != 1) return Fail(kExitUsage, "render grasp: give one grasps.json");
   auto file = ReadGraspFile(pos[0]);
   if (!file) return InputError(file.error());
-  const long index = a.GetInt("index", 0);
-  const double alpha = a.GetDouble("gripper-alpha", 0.45);
-  if (!a.ok()) return Fail(kExitUsage, a.error());
+  const double alpha = a.gripper_alpha_given ? a.gripper_alpha : 0.45;
   LoadOptions load = c.load;
-  if (!a.Has("scale") && !a.Has("units")) load.scale = file->info.object_scale;
+  if (!a.scale_given) load.scale = file->info.object.scale;
   RenderScene scene;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  const std::string mesh_path = a.Has("mesh") ? a.Get("mesh") : ResolveNextTo(pos[0], file->info.object_path);
+  const std::string mesh_path = !a.mesh.empty() ? a.mesh : ResolveNextTo(pos[0], file->info.object.mesh_path);
   if (!file->info.scene_path.empty()) {
     auto s = LoadScene(ResolveNextTo(pos[0], file->info.scene_path));
     if (s) {
@@ -327,19 +372,23 @@ int RenderGraspFigure(const std::vector<std::string>& pos, Args& a, const Common
   }
   auto mesh = Load(mesh_path, load);
   if (!mesh) return InputError(mesh.error());
+  // The object the grasps were planned on, at its recorded scale (a --scale or --mesh the user
+  // gives is theirs to choose).
+  if (!a.scale_given && a.mesh.empty())
+    if (auto st = CheckObjectHash(file->info.object, HashMesh(**mesh), mesh_path); !st) return InputError(st.error());
   Material om;
   om.rgba = figure_colors::kObject;
   AddMesh(&scene, *mesh, X_WO, om);
-  if (int rc = AddGrasp(&scene, *file, index, **mesh, X_WO, alpha, a.Get("gripper")); rc != kExitOk) return rc;
+  if (int rc = AddGrasp(&scene, *file, a.index, **mesh, X_WO, alpha, a.gripper); rc != kExitOk) return rc;
   return RenderAndWrite(std::move(scene), c);
 }
 
-int RenderSceneFigure(const std::vector<std::string>& pos, Args& a, const Common& c) {
+int RenderSceneFigure(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
   if (pos.size() != 1) return Fail(kExitUsage, "render scene: give one scene file");
   auto s = LoadScene(pos[0]);
   if (!s) return InputError(s.error());
   LoadOptions load = c.load;
-  if (!a.Has("scale") && !a.Has("units")) load.scale = s->object_scale;
+  if (!a.scale_given) load.scale = s->object_scale;
   auto mesh = Load(s->object_path, load);
   if (!mesh) return InputError(mesh.error());
   RenderScene scene;
@@ -347,12 +396,11 @@ int RenderSceneFigure(const std::vector<std::string>& pos, Args& a, const Common
   Material om;
   om.rgba = PaletteColor(0);
   AddMesh(&scene, *mesh, s->X_WO, om);
-  if (a.Has("grasps")) {
-    auto file = ReadGraspFile(a.Get("grasps"));
+  if (!a.grasps.empty()) {
+    auto file = ReadGraspFile(a.grasps);
     if (!file) return InputError(file.error());
-    const long index = a.GetInt("index", 0);
-    if (!a.ok()) return Fail(kExitUsage, a.error());
-    if (int rc = AddGrasp(&scene, *file, index, **mesh, s->X_WO, a.GetDouble("gripper-alpha", 1.0), a.Get("gripper")); rc != kExitOk)
+    if (int rc = AddGrasp(&scene, *file, a.index, **mesh, s->X_WO, a.gripper_alpha_given ? a.gripper_alpha : 1.0, a.gripper);
+        rc != kExitOk)
       return rc;
   }
   std::printf("scene %s: %zu obstacles%s\n", s->name.c_str(), s->obstacles.size(), s->has_table ? ", table" : "");
@@ -384,7 +432,7 @@ void FindGraspFiles(const fs::path& root, int depth, std::map<std::string, Sheet
     if (e.path().filename() != "grasps.json") continue;
     auto file = ReadGraspFile(e.path().string());
     if (!file) continue;
-    SheetObject& o = (*objects)[file->info.object_name];
+    SheetObject& o = (*objects)[file->info.object.name];
     if (o.grasps_path.empty()) {
       o.info = file->info;
       o.grasps_path = e.path().string();
@@ -398,8 +446,8 @@ std::string RenderStateSnapshot(const TrialRecord& r, const SimState& st, SheetO
   if (!o->tried) {
     o->tried = true;
     LoadOptions load;
-    load.scale = o->info.object_scale;
-    auto mesh = LoadMesh(ResolveNextTo(o->grasps_path, o->info.object_path), load);
+    load.scale = o->info.object.scale;
+    auto mesh = LoadMesh(ResolveNextTo(o->grasps_path, o->info.object.mesh_path), load);
     auto gripper = LoadGripper(!o->info.gripper_profile.empty() ? o->info.gripper_profile : o->info.gripper_name);
     if (!mesh || !gripper) return "";
     o->gripper = std::make_unique<GripperModel>(std::move(*gripper));
@@ -424,7 +472,7 @@ std::string RenderStateSnapshot(const TrialRecord& r, const SimState& st, SheetO
   return WritePng(*img, path, po).ok() ? path : "";
 }
 
-int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
+int RenderSheet(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
   if (pos.size() != 1) return Fail(kExitUsage, "render sheet: give a results folder or its trials.jsonl");
   fs::path trials = pos[0];
   if (fs::is_directory(trials)) trials /= "trials.jsonl";
@@ -436,15 +484,15 @@ int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
   for (const auto& w : warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   const std::vector<TrialRecord>& records = *read;
   if (records.empty()) return Fail(kExitInputError, "render sheet: no trials in " + trials.string());
-  const std::string which = a.Get("snapshot", "deciding");
+  const std::string& which = a.snapshot;
   if (which != "deciding" && which != "first" && which != "last")
     return Fail(kExitUsage, "render sheet: --snapshot must be deciding, first or last, not " + which);
   std::map<std::string, SheetObject> objects;
-  if (a.Has("grasps")) {
-    auto file = ReadGraspFile(a.Get("grasps"));
+  if (!a.grasps.empty()) {
+    auto file = ReadGraspFile(a.grasps);
     if (!file) return InputError(file.error());
-    objects[file->info.object_name].info = file->info;
-    objects[file->info.object_name].grasps_path = a.Get("grasps");
+    objects[file->info.object.name].info = file->info;
+    objects[file->info.object.name].grasps_path = a.grasps;
   }
   FindGraspFiles(root, 3, &objects);
   const fs::path tmp = fs::temp_directory_path() / ("graspcheck_sheet_" + std::to_string(::getpid()));
@@ -469,10 +517,9 @@ int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
     entries.push_back(std::move(e));
   }
   SheetParams sp;
-  sp.columns = static_cast<int>(a.GetInt("columns", 6));
-  sp.cell_width = static_cast<int>(a.GetInt("cell-width", 240));
-  sp.title = a.Get("title", "");
-  if (!a.ok()) return Fail(kExitUsage, a.error());
+  sp.columns = a.columns;
+  sp.cell_width = a.cell_width;
+  sp.title = a.title;
   int missing = 0;
   const size_t n = entries.size();
   auto s = WriteContactSheet(std::move(entries), root.string(), sp, c.png.dpi, c.out, &missing);
@@ -484,37 +531,29 @@ int RenderSheet(const std::vector<std::string>& pos, Args& a, const Common& c) {
 }
 
 int RunRender(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "help") {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::printf("%s", kUsage);
     return args.empty() ? kExitUsage : kExitOk;
   }
   const std::string kind = args[0];
-  Args a(std::vector<std::string>(args.begin() + 1, args.end()),
-         {"transparent", "no-shadows", "no-ground", "no-hulls", "help"});
-  if (!a.ok()) return Fail(kExitUsage, a.error());
-  if (a.Has("help")) {
-    std::printf("%s", kUsage);
-    return kExitOk;
-  }
-  const std::vector<std::string> known = {"out", "width", "height", "dpi", "view", "camera", "scale", "units", "samples",
-                                          "supersample", "transparent", "no-shadows", "no-ground", "no-hulls", "compression",
-                                          "hull-alpha", "lambda", "max-parts", "opening", "index", "gripper-alpha", "gripper", "mesh", "grasps", "columns", "cell-width", "title", "snapshot", "help"};
-  if (const std::string u = a.Unknown(known); !u.empty()) return Fail(kExitUsage, u);
-  Common c;
-  if (int rc = ParseCommon(a, &c); rc != kExitOk) return rc;
-  const auto& pos = a.positional();
+  const std::vector<std::string> kinds = {"object", "axes", "decomposition", "grasp", "scene", "gripper", "sheet"};
+  if (std::find(kinds.begin(), kinds.end(), kind) == kinds.end())
+    return Fail(kExitUsage, "bad_value: render: unknown kind '" + kind +
+                                "' (object, axes, decomposition, grasp, scene, gripper, sheet)\n" + kUsage);
+  RenderArgs a;
+  Parser p("render " + kind, kUsage);
+  DeclareFlags(kind, p, a);
+  if (int rc = p.Parse(std::vector<std::string>(args.begin() + 1, args.end())); rc >= 0) return rc;
+  if (int rc = FinishCommon(p, &a); rc != kExitOk) return rc;
+  const Common& c = a.c;
+  const auto& pos = a.pos;
   if (kind == "object") return RenderObject(pos, c, false);
   if (kind == "axes") return RenderObject(pos, c, true);
-  if (kind == "decomposition") {
-    const double alpha = a.GetDouble("hull-alpha", 0.22);
-    if (!a.ok()) return Fail(kExitUsage, a.error());
-    return RenderDecomposition(pos, a, c, !a.Has("no-hulls"), alpha);
-  }
+  if (kind == "decomposition") return RenderDecomposition(pos, a, c, !a.no_hulls, a.hull_alpha);
   if (kind == "gripper") return RenderGripper(pos, a, c);
   if (kind == "grasp") return RenderGraspFigure(pos, a, c);
   if (kind == "scene") return RenderSceneFigure(pos, a, c);
-  if (kind == "sheet") return RenderSheet(pos, a, c);
-  return Fail(kExitUsage, "render: unknown kind '" + kind + "' (object, axes, decomposition, grasp, scene, gripper, sheet)\n" + kUsage);
+  return RenderSheet(pos, a, c);
 }
 
 }  // namespace

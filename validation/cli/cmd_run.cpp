@@ -10,6 +10,7 @@
 
 #include "planner/gripper.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 #include "validation/progress.h"
 #include "validation/results_folder.h"
 #include "validation/run.h"
@@ -21,79 +22,68 @@ namespace fs = std::filesystem;
 
 constexpr const char* kDefaultOut = "results/latest";
 
-void PrintHelp() {
-  std::printf(
-      "usage: graspcheck run [SUITE] [--out DIR] [--jobs N] [--shard K/N] [--resume DIR]\n"
-      "                      [--overwrite] [--progress bar|lines|none] [--progress-period S] [--strict]\n"
-      "                      [--trace FILE]\n"
-      "       graspcheck run --report-only DIR\n\n"
-      "Plans, simulates and renders every object x gripper of SUITE, then writes one results folder:\n"
-      "summary.json, trials.csv, junit.xml, report.html (docs/suite.md).\n"
-      "  SUITE            a suite file, or the name of a bundled suite (assets/suites/NAME.json);\n"
-      "                   default: every bundled object with both bundled grippers\n"
-      "  --out DIR        results folder (default %s); a finished run there is replaced\n"
-      "  --jobs N         worker threads (default 1); results are identical for any N\n"
-      "  --shard K/N      run only the K-th of N parts (0-based); combine with `graspcheck merge`\n"
-      "  --resume DIR     finish an interrupted run in DIR without redoing finished trials\n"
-      "  --overwrite      replace an unfinished run in --out instead of refusing\n"
-      "  --progress       bar (default on a terminal), lines (default otherwise) or none\n"
-      "  --strict         exit 1 when an object failed (bad mesh, no grasp, simulation blow-up)\n"
-      "  --trace FILE     write the schedule (every task, worker, wall and CPU time) as Chrome\n"
-      "                   trace-event JSON, for chrome://tracing or ui.perfetto.dev\n"
-      "  --report-only    rewrite summary, CSV, JUnit and report of DIR from its trials\n",
-      kDefaultOut);
-}
+constexpr const char* kAbout =
+    "Plans, simulates and renders every object x gripper of SUITE, then writes one results folder:\n"
+    "summary.json, trials.csv, junit.xml, report.html (docs/suite.md). SUITE is a suite file or the name\n"
+    "of a bundled suite (assets/suites/NAME.json); default: assets/suites/default.json.\n"
+    "A finished run in --out is replaced; an unfinished one is kept for --resume unless --overwrite.\n"
+    "Results are identical for any --jobs. --trace writes the schedule as Chrome trace-event JSON\n"
+    "(chrome://tracing, ui.perfetto.dev). --report-only DIR rewrites summary, CSV, JUnit and report from\n"
+    "DIR's trials.";
 
 int RunRun(const std::vector<std::string>& argv) {
-  Args args(argv, {"help", "overwrite", "strict"});
-  if (args.Has("help")) {
-    PrintHelp();
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "out", "jobs", "shard", "resume", "overwrite", "progress", "progress-period",
-                             "strict", "report-only", "trace"});
-      !u.empty())
-    return Fail(kExitUsage, u);
-  if (args.positional().size() > 1) return Fail(kExitUsage, "run takes at most one SUITE");
+  std::string suite_arg, out = kDefaultOut, shard, resume_dir, report_only, trace, mode;
+  int jobs = static_cast<int>(settings::kJobs.default_value);
+  double period = settings::kProgressPeriod.default_value;
+  bool overwrite = false, strict = false;
+  Parser p("run", kAbout);
+  p.Positional("SUITE", &suite_arg, "suite file or bundled suite name", /*required=*/false);
+  p.Text("-o,--out", &out, std::string("results folder [default ") + kDefaultOut + "]", "DIR");
+  p.Int("-j,--jobs", settings::kJobs, &jobs);
+  p.Text("--shard", &shard, "run only the K-th of N parts (0-based); combine with `graspcheck merge`", "K/N");
+  p.Text("--resume", &resume_dir, "finish an interrupted run in DIR without redoing finished trials", "DIR");
+  p.Flag("--overwrite", &overwrite, "replace an unfinished run in --out instead of refusing");
+  p.Text("--progress", &mode, "bar (default on a terminal), lines (default otherwise) or none", "bar|lines|none");
+  p.Real("--progress-period", settings::kProgressPeriod, &period);
+  p.Flag("--strict", &strict, "exit 1 when an object failed (bad mesh, no grasp, simulation blow-up)");
+  p.Text("--trace", &trace, "write the schedule as Chrome trace-event JSON", "FILE");
+  p.Text("--report-only", &report_only, "rewrite the report of DIR from its trials", "DIR");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
 
-  if (args.Has("report-only")) {
-    auto r = ReportFolder(args.Get("report-only"));
+  if (p.Given("--report-only")) {
+    auto r = ReportFolder(report_only);
     if (!r) return Fail(r.error().code == ErrorCode::kIoError ? kExitIoError : kExitInputError, r.error().ToString());
     for (const auto& w : r->warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-    std::printf("run: rewrote the report of %s (%zu trials)\n", args.Get("report-only").c_str(), r->trials.size());
+    std::printf("run: rewrote the report of %s (%zu trials)\n", report_only.c_str(), r->trials.size());
     return kExitOk;
   }
-
-  const long jobs = args.GetInt("jobs", 1);
-  const double period = args.GetDouble("progress-period", 10.0);
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (jobs < 1 || jobs > 256) return Fail(kExitUsage, "--jobs must be within 1..256");
-  if (!(period > 0)) return Fail(kExitUsage, "--progress-period must be positive");
+  if (mode.empty()) mode = isatty(fileno(stderr)) ? "bar" : "lines";
+  if (mode != "bar" && mode != "lines" && mode != "none")
+    return Fail(kExitUsage, "bad_value: --progress must be bar, lines or none, got '" + mode + "'");
 
   RunOptions options;
-  options.jobs = static_cast<int>(jobs);
-  options.trace_path = args.Get("trace", "");
-  if (args.Has("shard")) {
-    auto s = ParseShard(args.Get("shard"));
-    if (!s) return Fail(kExitUsage, s.error().message);
+  options.jobs = jobs;
+  options.trace_path = trace;
+  if (p.Given("--shard")) {
+    auto s = ParseShard(shard);
+    if (!s) return Fail(kExitUsage, "bad_value: " + s.error().message);
     options.shard = *s;
   }
 
   const std::string asset_dir = AssetDirectory();
   Suite suite;
-  if (args.Has("resume")) {
-    options.out_dir = args.Get("resume");
+  if (p.Given("--resume")) {
+    options.out_dir = resume_dir;
     options.resume = true;
-    if (args.Has("out") && args.Get("out") != options.out_dir)
-      return Fail(kExitUsage, "--resume DIR writes into DIR; do not also give --out");
+    if (p.Given("--out") && out != options.out_dir)
+      return Fail(kExitUsage, "bad_flag_combination: --resume DIR writes into DIR; do not also give --out");
     auto loaded = LoadResultsFolder(options.out_dir);
     if (!loaded) return Fail(kExitInputError, "--resume: " + loaded.error().ToString());
     suite = loaded->suite;
-    if (!args.Has("shard")) options.shard = loaded->shard;
+    if (!p.Given("--shard")) options.shard = loaded->shard;
   } else {
-    if (!args.positional().empty()) {
-      std::string path = args.positional()[0];
+    if (!suite_arg.empty()) {
+      std::string path = suite_arg;
       std::error_code ec;
       if (!fs::exists(path, ec)) {
         const fs::path bundled = fs::path(asset_dir) / "suites" / (path + ".json");
@@ -109,10 +99,10 @@ int RunRun(const std::vector<std::string>& argv) {
       if (!s) return Fail(kExitInputError, s.error().ToString());
       suite = *s;
     }
-    options.out_dir = args.Get("out", kDefaultOut);
+    options.out_dir = out;
     // A finished run is replaced (the README's command is idempotent); an unfinished one is
     // kept for --resume unless --overwrite says otherwise.
-    options.replace = args.Has("overwrite") ? RunOptions::Replace::kAny : RunOptions::Replace::kFinished;
+    options.replace = overwrite ? RunOptions::Replace::kAny : RunOptions::Replace::kFinished;
   }
 
   // One level of parallelism: the harness's workers. OSMesa contexts share one llvmpipe
@@ -123,8 +113,6 @@ int RunRun(const std::vector<std::string>& argv) {
   auto pipeline = MakeDefaultPipeline();
   if (!pipeline) return Fail(kExitFailure, pipeline.error().ToString());
 
-  std::string mode = args.Get("progress", isatty(fileno(stderr)) ? "bar" : "lines");
-  if (mode != "bar" && mode != "lines" && mode != "none") return Fail(kExitUsage, "--progress must be bar, lines or none");
   std::mutex print_mutex;
   auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
   if (mode != "none") {
@@ -175,7 +163,7 @@ int RunRun(const std::vector<std::string>& argv) {
     std::printf("\n");
   }
   std::printf("run: report %s\n", (fs::path(options.out_dir) / "report.html").string().c_str());
-  return failed > 0 && args.Has("strict") ? kExitFailure : kExitOk;
+  return failed > 0 && strict ? kExitFailure : kExitOk;
 }
 
 }  // namespace

@@ -2,30 +2,27 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 
 #include "planner/file_io.h"
 #include "planner/strings.h"
-#include "planner/version.h"
 #include "render/snapshots.h"
 #include "sim/simulate.h"
+#include "planner/mesh_io.h"
 #include "validation/cli/command.h"
+#include "validation/cli/parse.h"
 #include "validation/validate_run.h"
+#include "validation/validate_summary.h"
 
 namespace graspcheck::cli {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: graspcheck validate DIR/grasps.json --out DIR [--protocols close,gravity6,shake,wrench,lift]\n"
-    "           [--jobs N] [--resume] [--grasps N] [--all] [--snapshots]\n"
-    "           [--object MESH [--scale S]] [--gripper G] [--collision acd|hull]\n"
-    "           [--time-step S] [--iterations N] [--density KG_M3] [--mass KG] [--friction MU] [--grip-force N]\n"
+constexpr const char* kAbout =
     "Simulates each grasp in Bullet (docs/protocols.md) and appends one JSON line per trial to\n"
     "DIR/trials.jsonl, in grasp order, as trials finish; --resume keeps finished trials.\n"
-    "GRASPS is a grasps.json from `plan`, or another planner's JSON/CSV of palm poses in the\n"
-    "object frame (docs/grasps_format.md), which then needs --object and --gripper.\n"
-    "Default protocols: close,gravity6,shake. Default grasps: every candidate that passed the\n"
-    "planner's geometric filters (--all: every candidate).\n";
+    "GRASPS is a grasps.json from `plan` (its object is loaded as planned: same mesh, same scale; a mesh\n"
+    "that no longer matches is an object_mismatch error), or another planner's JSON/CSV of palm poses in\n"
+    "the object frame (docs/grasps_format.md), which then needs --object and --gripper.\n"
+    "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).";
 
 // Trials simulated before their snapshots are drawn in a row (ValidateOptions::after_trial_batch).
 constexpr int kSnapshotBatch = 8;
@@ -33,45 +30,46 @@ constexpr int kSnapshotBatch = 8;
 int RunValidate(const std::vector<std::string>& argv) {
   // Snapshots render in the worker that ran the trial (see docs/suite.md, LP_NUM_THREADS).
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
-  Args args(argv, {"help", "resume", "all", "snapshots"});
-  if (args.Has("help")) {
-    std::printf("%s", kUsage);
-    return kExitOk;
-  }
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (auto u = args.Unknown({"help", "resume", "all", "snapshots", "out", "protocols", "jobs", "grasps", "object",
-                             "scale", "gripper", "collision", "time-step", "iterations", "density", "mass",
-                             "friction", "grip-force"});
-      !u.empty())
-    return Fail(kExitUsage, u);
-  if (args.positional().size() != 1) return Fail(kExitUsage, std::string("expected one grasps file\n") + kUsage);
-  if (!args.Has("out")) return Fail(kExitUsage, "--out DIR is required");
-  const std::string out = args.Get("out");
-
   ValidationInputs in;
-  in.grasps_path = args.positional()[0];
-  in.object_path = args.Get("object");
-  in.object_scale = args.GetDouble("scale", 1.0);
-  in.gripper = args.Get("gripper");
-  in.collision = args.Get("collision", "acd");
-  in.max_grasps = static_cast<int>(args.GetInt("grasps", -1));
-  in.all_candidates = args.Has("all");
   SimParams params;
-  params.world.time_step = args.GetDouble("time-step", params.world.time_step);
-  params.world.solver_iterations = static_cast<int>(args.GetInt("iterations", params.world.solver_iterations));
-  params.material.density = args.GetDouble("density", params.material.density);
-  params.material.mass_override = args.GetDouble("mass", 0.0);
-  params.material.friction = args.GetDouble("friction", -1.0);
-  params.material.grip_force = args.GetDouble("grip-force", -1.0);
-  const int jobs = static_cast<int>(args.GetInt("jobs", 1));
-  if (!args.ok()) return Fail(kExitUsage, args.error());
-  if (jobs < 1) return Fail(kExitUsage, "--jobs must be >= 1");
-  std::vector<std::string> protocols = args.Has("protocols") ? SplitList(args.Get("protocols")) : StandardProtocols();
-  if (auto st = CheckProtocols(protocols); !st.ok()) return Fail(kExitUsage, st.error().message);
+  std::string out, protocol_list = settings::kProtocols.default_value, units;
+  int jobs = static_cast<int>(settings::kJobs.default_value);
+  bool resume = false, snapshots = false;
+  in.collision = "acd";
+  Parser p("validate", kAbout);
+  p.Positional("GRASPS", &in.grasps_path, "grasps.json from plan, or another planner's JSON/CSV");
+  p.Text("-o,--out", &out, "output folder (required)", "DIR");
+  p.Text("-p,--protocols", &protocol_list, std::string("comma-separated protocols [default ") +
+                                              settings::kProtocols.default_value + "]", "LIST");
+  p.Int("-j,--jobs", settings::kJobs, &jobs);
+  p.Flag("--resume", &resume, "keep the finished trials already in DIR/trials.jsonl");
+  p.Int("-n,--grasps", settings::kGrasps, &in.max_grasps);
+  p.Flag("--all", &in.all_candidates, "also grasps that failed the planner's geometric filters");
+  p.Flag("--snapshots", &snapshots, "render a picture at the end of each protocol");
+  p.Text("--object", &in.object_path, "the object mesh (other planners' grasps)", "MESH");
+  p.Real("--scale", settings::kScale, &in.object_scale, "scale of --object to metres");
+  p.Choice("--units", settings::kUnits, &units, "units of --object");
+  p.Text("-g,--gripper", &in.gripper, "bundled gripper name or profile path", "G");
+  p.Text("--collision", &in.collision, "object collision shape: acd (decomposition hulls) or hull", "acd|hull");
+  p.Real("--time-step", settings::kTimeStep, &params.world.time_step);
+  p.Int("--iterations,--solver-iterations", settings::kSolverIterations, &params.world.solver_iterations);
+  p.Real("--density", settings::kDensity, &params.material.density);
+  p.Real("--mass", settings::kMass, &params.material.mass_override);
+  p.Real("--friction", settings::kFriction, &params.material.friction);
+  p.Real("--grip-force", settings::kGripForce, &params.material.grip_force);
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  if (out.empty()) return Fail(kExitUsage, "missing_argument: validate needs --out DIR");
+  if (!units.empty()) {
+    if (in.object_path.empty()) return Fail(kExitUsage, "bad_flag_combination: --units describes --object MESH");
+    in.object_units = units;
+    in.object_scale *= *UnitScale(units);
+  }
+  const std::vector<std::string> protocols = SplitList(protocol_list);
+  if (auto st = CheckProtocols(protocols); !st.ok()) return Fail(kExitUsage, "bad_value: --protocols: " + st.error().message);
 
   // The renderer's one-time cost (OSMesa context, llvmpipe's first JIT) runs on another core
   // while the job loads and decomposes the object (PrewarmThreadRenderer).
-  if (args.Has("snapshots")) PrewarmSnapshotRenderer();
+  if (snapshots) PrewarmSnapshotRenderer();
   // Every way out of this function waits for it first (WaitForPrewarm): a warm-up still drawing
   // while the program's statics are destroyed could use one that is gone.
   struct WaitOnExit {
@@ -87,11 +85,11 @@ int RunValidate(const std::vector<std::string>& argv) {
 
   ValidateOptions opt;
   opt.jobs = jobs;
-  opt.resume = args.Has("resume");
+  opt.resume = resume;
   opt.trials_path = (std::filesystem::path(out) / "trials.jsonl").string();
   opt.keep_states = true;
   std::shared_ptr<SnapshotScene> shots;
-  if (args.Has("snapshots")) {
+  if (snapshots) {
     auto scene = MakeSnapshotScene(job->object_O, Eigen::Isometry3d::Identity(), *job->gripper, nullptr);
     if (!scene) {
       std::fprintf(stderr, "graspcheck: warning: snapshots off: %s\n", scene.error().ToString().c_str());
@@ -118,48 +116,21 @@ int RunValidate(const std::vector<std::string>& argv) {
   auto sum = RunValidation(*job, opt);
   if (!sum) return Fail(sum.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitIoError, sum.error().ToString());
 
-  // Outcome counts per protocol, and the headline 2x2 (predicted force closure x held in all).
-  std::map<std::string, std::map<std::string, int>> counts;
-  int fc_held = 0, fc_failed = 0, nfc_held = 0, nfc_failed = 0;
-  for (const auto& r : sum->records) {
-    for (const auto& p : r.protocols) ++counts[p.protocol][OutcomeName(p.outcome)];
-    if (!r.error.empty()) continue;
-    (r.predicted_force_closure ? (r.held_all ? fc_held : fc_failed) : (r.held_all ? nfc_held : nfc_failed))++;
-  }
-  nlohmann::json summary = {{"graspcheck_version", Version()},
-                            {"grasps_file", in.grasps_path},
-                            {"object", job->object.name},
-                            {"gripper", job->gripper->profile.name},
-                            {"protocols", protocols},
-                            {"collision", in.collision},
-                            {"collision_pieces", static_cast<int>(job->object.shape.pieces.size())},
-                            {"trials", static_cast<int>(sum->records.size())},
-                            {"ran", sum->ran},
-                            {"resumed", sum->resumed},
-                            {"errors", sum->errors},
-                            {"unstable", sum->unstable},
-                            {"jobs", jobs},
-                            {"seconds", sum->seconds},
-                            {"trials_per_second", sum->trials_per_second},
-                            {"outcomes", counts},
-                            {"force_closure_vs_held",
-                             {{"fc_held", fc_held}, {"fc_failed", fc_failed}, {"not_fc_held", nfc_held},
-                              {"not_fc_failed", nfc_failed}}},
-                            {"sim_params", params.ToJson()},
-                            {"notes", notes}};
+  const OutcomeCounts counts = CountOutcomes(sum->records);
+  const nlohmann::json summary = ValidateSummaryJson(in, *job, *sum, counts, jobs, notes);
   if (auto st = WriteFileAtomic((std::filesystem::path(out) / "validate.json").string(), summary.dump(1) + "\n");
       !st.ok())
     return Fail(kExitIoError, st.error().ToString());
   std::printf("validate: %s with %s: %zu trials (%d run, %d resumed, %d errors, %d unstable) in %.2f s, %.1f trials/s\n",
               job->object.name.c_str(), job->gripper->profile.name.c_str(), sum->records.size(), sum->ran,
               sum->resumed, sum->errors, sum->unstable, sum->seconds, sum->trials_per_second);
-  for (const auto& [proto, m] : counts) {
+  for (const auto& [proto, m] : counts.per_protocol) {
     std::printf("  %-9s", proto.c_str());
     for (const auto& [o, c] : m) std::printf(" %s %d", o.c_str(), c);
     std::printf("\n");
   }
-  std::printf("  force closure predicted: held %d, failed %d; not predicted: held %d, failed %d\n", fc_held, fc_failed,
-              nfc_held, nfc_failed);
+  std::printf("  force closure predicted: held %d, failed %d; not predicted: held %d, failed %d\n", counts.fc_held,
+              counts.fc_failed, counts.not_fc_held, counts.not_fc_failed);
   std::printf("  wrote %s\n", opt.trials_path.c_str());
   return kExitOk;
 }

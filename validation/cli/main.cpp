@@ -16,7 +16,7 @@ void PrintUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::string(argv[1]) == "help" || std::string(argv[1]) == "--help") {
+  if (argc < 2 || std::string(argv[1]) == "help" || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     PrintUsage();
     return argc < 2 ? graspcheck::cli::kExitUsage : graspcheck::cli::kExitOk;
   }
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const auto& commands = graspcheck::cli::Commands();
   auto it = commands.find(argv[1]);
   if (it == commands.end()) {
-    std::fprintf(stderr, "graspcheck: error: unknown command '%s'\n", argv[1]);
+    std::fprintf(stderr, "graspcheck: error: unknown_command: unknown command '%s'\n", argv[1]);
     PrintUsage();
     return graspcheck::cli::kExitUsage;
   }
@@ -37,6 +37,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // Libraries return errors as values; reaching here is a bug, but never a crash.
     std::fprintf(stderr, "graspcheck: internal error: %s\n", e.what());
-    return 70;
+    return graspcheck::cli::kExitInternal;
   }
 }

@@ -1,0 +1,30 @@
+// The input of `graspcheck quality`: contacts and the wrench-space parameters, as JSON
+// ({"mu", "edges", "com", "rho", "model", "torsional", "contacts": [{"position", "normal",
+// "finger", "weight"}]}; metres, inward normals; docs/metrics.md), and its report.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/contact.h"
+#include "planner/error.h"
+#include "planner/quality.h"
+
+namespace graspcheck {
+
+struct QualityInput {
+  QualityParams params;
+  std::vector<Contact> contacts;
+};
+
+// Required: mu, com, rho, contacts (each with position and normal). Defaults: edges 8, the
+// table's contact model (planner/settings.h: soft), torsional 0.01 m, finger = contact index,
+// weight 1. Errors: kInvalidArgument / kNonFiniteValue naming the field.
+Expected<QualityInput> QualityInputFromJson(const nlohmann::json& j);
+
+// The printed report: force_closure, epsilon, epsilon_inf, volume (null when not computed),
+// sigma_min, wrench_count, epsilon_method and the parameters used.
+nlohmann::ordered_json QualityReportJson(const QualityInput& in, const GraspQuality& q);
+
+}  // namespace graspcheck

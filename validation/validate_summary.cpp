@@ -1,0 +1,43 @@
+#include "validation/validate_summary.h"
+
+#include "planner/version.h"
+
+namespace graspcheck {
+
+OutcomeCounts CountOutcomes(const std::vector<TrialRecord>& records) {
+  OutcomeCounts c;
+  for (const auto& r : records) {
+    for (const auto& p : r.protocols) ++c.per_protocol[p.protocol][OutcomeName(p.outcome)];
+    if (!r.error.empty()) continue;
+    (r.predicted_force_closure ? (r.held_all ? c.fc_held : c.fc_failed) : (r.held_all ? c.not_fc_held : c.not_fc_failed))++;
+  }
+  return c;
+}
+
+nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJob& job, const ValidateSummary& sum,
+                                   const OutcomeCounts& c, int jobs, const std::vector<std::string>& notes) {
+  return {{"graspcheck_version", Version()},
+          {"grasps_file", in.grasps_path},
+          {"object", job.object.name},
+          {"object_description", ObjectDescriptionToJson(job.description)},
+          {"gripper", job.gripper ? job.gripper->profile.name : ""},
+          {"protocols", job.protocols},
+          {"collision", in.collision},
+          {"collision_pieces", static_cast<int>(job.object.shape.pieces.size())},
+          {"trials", static_cast<int>(sum.records.size())},
+          {"ran", sum.ran},
+          {"resumed", sum.resumed},
+          {"errors", sum.errors},
+          {"unstable", sum.unstable},
+          {"jobs", jobs},
+          {"seconds", sum.seconds},
+          {"trials_per_second", sum.trials_per_second},
+          {"outcomes", c.per_protocol},
+          {"force_closure_vs_held",
+           {{"fc_held", c.fc_held}, {"fc_failed", c.fc_failed}, {"not_fc_held", c.not_fc_held},
+            {"not_fc_failed", c.not_fc_failed}}},
+          {"sim_params", job.params.ToJson()},
+          {"notes", notes}};
+}
+
+}  // namespace graspcheck

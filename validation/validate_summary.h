@@ -1,0 +1,27 @@
+// validate.json: what `graspcheck validate` ran and how the trials ended, per protocol and
+// against the planner's force-closure prediction.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/trial.h"
+#include "validation/validate_run.h"
+
+namespace graspcheck {
+
+struct OutcomeCounts {
+  std::map<std::string, std::map<std::string, int>> per_protocol;  // protocol -> outcome name -> trials
+  // Trials that ran (no error): predicted force closure x held in every protocol.
+  int fc_held = 0, fc_failed = 0, not_fc_held = 0, not_fc_failed = 0;
+};
+OutcomeCounts CountOutcomes(const std::vector<TrialRecord>& records);
+
+// The validate.json document.
+nlohmann::json ValidateSummaryJson(const ValidationInputs& inputs, const ValidationJob& job, const ValidateSummary& sum,
+                                   const OutcomeCounts& counts, int jobs, const std::vector<std::string>& notes);
+
+}  // namespace graspcheck
