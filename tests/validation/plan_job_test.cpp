@@ -204,8 +204,8 @@ TEST(QualityInputTest, DefaultsFollowTheTableAndFieldsAreNamed) {
   EXPECT_NE(bad.error().message.find("com"), std::string::npos);
 }
 
-// The bundled parallel jaw opens to a positive gap that closing shrinks; a three-finger hand has
-// no pad-to-pad opening.
+// The bundled parallel jaw opens to a positive gap that closing shrinks; a hand with three
+// fingers has no pad-to-pad opening.
 TEST(GripperOpeningTest, ParallelJawOpensAndCloses) {
   auto model = LoadGripper("parallel_jaw");
   ASSERT_TRUE(model.ok()) << model.error().ToString();
@@ -213,9 +213,9 @@ TEST(GripperOpeningTest, ParallelJawOpensAndCloses) {
   EXPECT_GT(open, 0.0);
   EXPECT_LE(open, model->profile.max_opening + 1e-6);
   EXPECT_LT(PadOpening(*model, ClosedConfiguration(*model)), open);
-  auto three = LoadGripper("three_contact");
-  ASSERT_TRUE(three.ok());
-  EXPECT_TRUE(std::isnan(PadOpening(*three, OpenConfiguration(*three))));
+  GripperModel three = *model;
+  three.profile.fingers.push_back(three.profile.fingers[0]);
+  EXPECT_TRUE(std::isnan(PadOpening(three, OpenConfiguration(three))));
 }
 
 }  // namespace

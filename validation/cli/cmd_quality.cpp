@@ -34,8 +34,12 @@ int RunQuality(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   auto text = ReadFile(path);
   if (!text) return Fail(kExitInputError, "file_not_found: cannot open " + path);
-  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return Fail(kExitInputError, "unreadable_format: " + path + " is not valid JSON");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    return Fail(kExitInputError, "unreadable_format: " + path + " is not valid JSON: " + e.what());
+  }
   Expected<QualityInput> in = QualityInputFromJson(j);
   if (!in) return Fail(kExitInputError, path + ": " + in.error().ToString());
   in->params.use_reference_epsilon = reference;
