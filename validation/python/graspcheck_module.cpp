@@ -19,7 +19,10 @@
 #include "planner/mesh_io.h"
 #include "planner/plan.h"
 #include "planner/quality.h"
+#include "planner/quality_input.h"
 #include "planner/scene_io.h"
+#include "planner/settings.h"
+#include "planner/strings.h"
 #include "planner/version.h"
 #include "render/figures.h"
 #include "render/report_figures.h"
@@ -50,7 +53,10 @@ void Check(const Status& s) {
 }
 [[noreturn]] void Invalid(const std::string& message) { throw LibraryError(MakeError(ErrorCode::kInvalidArgument, message)); }
 
-py::object JsonToPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+template <typename Json>
+py::object JsonToPython(const Json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
+}
 
 using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
@@ -145,6 +151,8 @@ py::dict PyMassProperties(const std::string& path, double scale, const std::stri
   return d;
 }
 
+// `graspcheck quality`: the arrays become the command's JSON input, read by the same reader
+// (its defaults and checks) and reported by the same report.
 py::dict PyQuality(const py::dict& contacts, double mu, const Doubles& com, double rho, int edges,
                    const std::string& model, double torsional, bool reference, bool volume) {
   if (!contacts.contains("position") || !contacts.contains("normal"))
@@ -155,44 +163,41 @@ py::dict PyQuality(const py::dict& contacts, double mu, const Doubles& com, doub
     Invalid("contacts 'position' and 'normal' must be k x 3 arrays of the same k");
   if (com.size() != 3) Invalid("com must hold 3 numbers");
   const py::ssize_t k = p.shape(0);
-  std::vector<Contact> cs(k);
-  for (py::ssize_t i = 0; i < k; ++i) {
-    cs[i].p_OC_O = Eigen::Vector3d(p.at(i, 0), p.at(i, 1), p.at(i, 2));
-    cs[i].nhat_C_O = Eigen::Vector3d(n.at(i, 0), n.at(i, 1), n.at(i, 2));
-    cs[i].finger = static_cast<int>(i);
-  }
+  nlohmann::json cs = nlohmann::json::array();
+  for (py::ssize_t i = 0; i < k; ++i)
+    cs.push_back({{"position", {p.at(i, 0), p.at(i, 1), p.at(i, 2)}}, {"normal", {n.at(i, 0), n.at(i, 1), n.at(i, 2)}}});
   if (contacts.contains("finger")) {
     auto f = contacts["finger"].cast<py::array_t<int, py::array::forcecast>>();
     if (f.size() != k) Invalid("contacts 'finger' must have one entry per contact");
-    for (py::ssize_t i = 0; i < k; ++i) cs[i].finger = f.at(i);
+    for (py::ssize_t i = 0; i < k; ++i) cs[i]["finger"] = f.at(i);
   }
   if (contacts.contains("weight")) {
     Doubles w = contacts["weight"].cast<Doubles>();
     if (w.size() != k) Invalid("contacts 'weight' must have one entry per contact");
-    for (py::ssize_t i = 0; i < k; ++i) cs[i].weight = w.at(i);
+    for (py::ssize_t i = 0; i < k; ++i) cs[i]["weight"] = w.at(i);
   }
-  QualityParams params;
-  params.mu = mu;
-  params.rho = rho;
-  params.edges = edges;
-  params.model = Unwrap(ParseContactModel(model));
-  params.torsional_coefficient = torsional;
-  params.p_OScm_O = Eigen::Vector3d(com.at(0), com.at(1), com.at(2));
-  params.use_reference_epsilon = reference;
-  params.compute_volume = volume;
+  const nlohmann::json doc = {{"mu", mu},       {"com", {com.at(0), com.at(1), com.at(2)}},
+                              {"rho", rho},     {"edges", edges},
+                              {"model", model}, {"torsional", torsional},
+                              {"contacts", cs}};
+  QualityInput in = Unwrap(QualityInputFromJson(doc));
+  in.params.use_reference_epsilon = reference;
+  in.params.compute_volume = volume;
   GraspQuality q;
   {
     py::gil_scoped_release release;
-    q = Unwrap(EvaluateGraspQuality(cs, params));
+    q = Unwrap(EvaluateGraspQuality(in.contacts, in.params));
   }
+  return JsonToPython(QualityReportJson(in, q)).cast<py::dict>();
+}
+
+// The defaults of every setting (planner/settings.h, docs/cli.md), by key: the module's
+// defaults are the commands'.
+py::dict PyDefaults() {
   py::dict d;
-  d["force_closure"] = q.force_closure;
-  d["epsilon"] = q.epsilon;
-  d["epsilon_inf"] = q.epsilon_inf;
-  d["volume"] = volume ? py::object(py::float_(q.volume)) : py::object(py::none());
-  d["sigma_min"] = q.sigma_min;
-  d["wrench_count"] = q.wrench_count;
-  d["epsilon_method"] = reference ? "qhull" : "fast";
+  for (const IntSetting& s : AllIntSettings()) d[s.key] = s.default_value;
+  for (const RealSetting& s : AllRealSettings()) d[s.key] = s.default_value;
+  for (const ChoiceSetting& s : AllChoiceSettings()) d[s.key] = s.default_value;
   return d;
 }
 
@@ -267,8 +272,9 @@ py::dict PyPlan(const std::string& mesh, const std::string& gripper, int candida
   params.quality.edges = edges;
   params.quality.model = Unwrap(ParseContactModel(contact_model));
   params.threads = threads;
-  if (candidates <= 0) Invalid("candidates must be positive");
-  if (threads < 1) Invalid("threads must be at least 1");
+  Check(CheckSetting(settings::kCandidates, candidates, "candidates"));
+  Check(CheckSetting(settings::kEdges, edges, "edges"));
+  Check(CheckSetting(settings::kThreads, threads, "threads"));
   Scene scene = IsSceneFile(mesh) ? Unwrap(LoadScene(mesh)) : SceneFromMesh(mesh);
   if (!gripper.empty()) scene.gripper = gripper;
   PlanResult result;
@@ -316,7 +322,7 @@ py::tuple PyValidate(const std::string& mesh, const std::string& gripper, const 
                      double scale, const std::string& collision, const py::dict& sim) {
   const std::vector<Eigen::Isometry3d> X = PosesFrom(poses);
   if (!openings.empty() && openings.size() != X.size()) Invalid("openings must have one entry per pose");
-  if (jobs < 1) Invalid("jobs must be >= 1");
+  Check(CheckSetting(settings::kJobs, jobs, "jobs"));
   std::vector<GraspCandidate> grasps(X.size());
   for (size_t k = 0; k < X.size(); ++k) {
     grasps[k].id = static_cast<int>(k);
@@ -331,7 +337,7 @@ py::tuple PyValidate(const std::string& mesh, const std::string& gripper, const 
   params.material.mass_override = number("mass", 0.0);
   params.material.friction = number("friction", -1.0);
   params.material.grip_force = number("grip_force", -1.0);
-  const std::vector<std::string> chosen = protocols.empty() ? StandardProtocols() : protocols;
+  const std::vector<std::string> chosen = protocols.empty() ? SplitList(settings::kProtocols.default_value) : protocols;
   Check(CheckProtocols(chosen));
   Scene scene = SceneFromMesh(mesh, scale);
   scene.gripper = gripper;
@@ -429,8 +435,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("asset_directory", &AssetDirectory);
   m.def("load_mesh", &PyLoadMesh, py::arg("path"), py::arg("scale") = 1.0, py::arg("units") = "");
   m.def("mass_properties", &PyMassProperties, py::arg("path"), py::arg("scale") = 1.0, py::arg("units") = "");
-  m.def("quality", &PyQuality, py::arg("contacts"), py::arg("mu"), py::arg("com"), py::arg("rho"), py::arg("edges") = 8,
-        py::arg("model") = "point", py::arg("torsional") = 0.01, py::arg("reference") = false, py::arg("volume") = true);
+  m.def("defaults", &PyDefaults);
+  m.def("quality", &PyQuality, py::arg("contacts"), py::arg("mu"), py::arg("com"), py::arg("rho"), py::arg("edges"),
+        py::arg("model"), py::arg("torsional"), py::arg("reference"), py::arg("volume"));
   m.def("plan", &PyPlan, py::arg("mesh"), py::arg("gripper"), py::arg("candidates"), py::arg("seed"), py::arg("mu"),
         py::arg("edges"), py::arg("contact_model"), py::arg("scale"), py::arg("units"), py::arg("threads"),
         py::arg("sampling"));

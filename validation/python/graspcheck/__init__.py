@@ -15,6 +15,9 @@ from . import _core
 from ._core import Error, asset_directory
 
 __version__ = _core.__version__
+# The commands' defaults (planner/settings.h, the table in docs/cli.md), so that a call without
+# an argument means what the command without its flag means.
+_DEFAULTS = _core.defaults()
 __all__ = ["Error", "asset_directory", "load_mesh", "mass_properties", "quality", "plan", "read_grasps",
            "validate", "records_from_jsonl", "render", "__version__"]
 
@@ -32,13 +35,15 @@ def mass_properties(path, scale=1.0, units=None):
     return _core.mass_properties(str(path), scale, units or "")
 
 
-def quality(contacts, mu, com, rho, edges=8, model="point", torsional=0.01, reference=False, volume=True):
+def quality(contacts, mu, com, rho, edges=_DEFAULTS["edges"], model=_DEFAULTS["contact_model"], torsional=0.01,
+            reference=False, volume=True):
     """`graspcheck quality`: every wrench-space metric of given contacts (docs/metrics.md).
 
     contacts: {"position": (k, 3), "normal": (k, 3) inward unit normals, optional "finger" (k,),
-    "weight" (k,)}, or a (k, 6) array [position, normal]. Returns a dict: force_closure,
-    epsilon, epsilon_inf, volume (None when volume=False), sigma_min, wrench_count,
-    epsilon_method."""
+    "weight" (k,)}, or a (k, 6) array [position, normal]. Returns the command's report as a dict:
+    force_closure, epsilon, epsilon_inf, volume (None when volume=False), sigma_min,
+    facet_centrality (None: needs the mesh), wrench_count, epsilon_method, parameters,
+    contacts, conventions."""
     if not isinstance(contacts, dict):
         c = _np.asarray(contacts, dtype=float)
         if c.ndim != 2 or c.shape[1] != 6:
@@ -47,8 +52,9 @@ def quality(contacts, mu, com, rho, edges=8, model="point", torsional=0.01, refe
     return _core.quality(contacts, mu, _np.asarray(com, dtype=float), rho, edges, model, torsional, reference, volume)
 
 
-def plan(mesh, gripper="parallel_jaw", candidates=500, seed=1, mu=None, edges=8, contact_model="soft",
-         scale=1.0, units=None, threads=1, sampling="extent"):
+def plan(mesh, gripper="parallel_jaw", candidates=_DEFAULTS["candidates"], seed=_DEFAULTS["seed"], mu=None,
+         edges=_DEFAULTS["edges"], contact_model=_DEFAULTS["contact_model"], scale=1.0, units=None,
+         threads=_DEFAULTS["threads"], sampling="extent"):
     """`graspcheck plan MESH|SCENE` (without --decompose), with the command's defaults.
 
     Returns {"grasps": columns, "counts", "params", "seconds", "gripper_too_small",
@@ -66,15 +72,16 @@ def read_grasps(path):
     return _core.read_grasps(str(path))
 
 
-def validate(mesh, gripper, poses, protocols=None, jobs=1, scale=1.0, collision="acd", openings=None,
+def validate(mesh, gripper, poses, protocols=None, jobs=_DEFAULTS["jobs"], scale=1.0, collision="acd", openings=None,
              time_step=None, iterations=None, density=None, mass=None, friction=None, grip_force=None, notes=None):
     """`graspcheck validate GRASPS --object MESH --gripper G`, for poses in memory.
 
     poses: (N, 4, 4) X_OG (any planner's, in the object frame), run in order with ids 0..N-1.
-    protocols: names (default close, gravity6, shake). Returns the trial records as a dict of
-    equal-length 1-D arrays (pandas.DataFrame(records) takes it): one column per scalar of a
-    trials.jsonl record, nested objects joined with '.', each protocol's fields prefixed by
-    its name (e.g. "shake.outcome"); lists are kept as Python lists in object columns. The other
+    protocols: names (default: the command's, close, gravity6, shake, wrench, lift). Returns the
+    trial records as a dict of equal-length 1-D arrays (pandas.DataFrame(records) takes it): one
+    column per scalar of a trials.jsonl record, nested objects joined with '.', each protocol's
+    fields prefixed by its name (e.g. "shake.outcome"); lists are kept as Python lists in
+    object columns. The other
     arguments are the command's flags (None: its default). notes: a list that receives the
     loader's notes (the command prints them as "note:")."""
     sim = {k: v for k, v in dict(time_step=time_step, iterations=iterations, density=density, mass=mass,
@@ -94,8 +101,8 @@ def records_from_jsonl(path):
         return _columns([_json.loads(line) for line in f if line.strip()])
 
 
-def render(mesh, kind="object", gripper="parallel_jaw", pose=None, width=640, height=480, view="iso",
-           supersample=2, ground=True, scale=1.0):
+def render(mesh, kind="object", gripper="parallel_jaw", pose=None, width=_DEFAULTS["width"],
+           height=_DEFAULTS["height"], view="iso", supersample=_DEFAULTS["supersample"], ground=True, scale=1.0):
     """An (height, width, 3) uint8 picture, rendered offscreen (OSMesa): kind "object", "axes"
     (the inertial frame) or "grasp" (the gripper, open, at pose X_OG). view: a named view
     (iso, front, side, top, ...)."""
