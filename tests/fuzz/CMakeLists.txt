@@ -6,8 +6,10 @@
 #  - GRASPCHECK_FUZZ (clang): one libFuzzer binary per target, build-dir/fuzz/TARGET_fuzzer;
 #    .ci/fuzz.sh TARGET SECONDS runs one.
 set(GRASPCHECK_FUZZ_TARGETS mesh urdf profile scene suite grasps trials results contacts)
-# The contacts reader is the quality command's own (validation/cli/cmd_quality.cpp).
-set(contacts_cli_sources ${GRASPCHECK_SOURCE_DIR}/validation/cli/command.cpp ${GRASPCHECK_SOURCE_DIR}/validation/cli/cmd_quality.cpp)
+# The contacts target runs the quality command in-process (its parser, then planner's
+# QualityInputFromJson), so it compiles the command with its CLI11 parsing.
+set(contacts_cli_sources ${GRASPCHECK_SOURCE_DIR}/validation/cli/command.cpp ${GRASPCHECK_SOURCE_DIR}/validation/cli/parse.cpp
+                         ${GRASPCHECK_SOURCE_DIR}/validation/cli/cmd_quality.cpp)
 set(fuzz_sources)
 foreach(t ${GRASPCHECK_FUZZ_TARGETS})
   list(APPEND fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/${t}_fuzzer.cpp)
@@ -15,7 +17,7 @@ endforeach()
 
 add_executable(fuzz_replay replay_main.cpp fuzz_util.cpp ${fuzz_sources} ${contacts_cli_sources})
 target_compile_definitions(fuzz_replay PRIVATE GRASPCHECK_FUZZ_REPLAY)
-target_link_libraries(fuzz_replay PRIVATE validation)
+target_link_libraries(fuzz_replay PRIVATE validation CLI11::CLI11)
 # Bundled files that are valid inputs of a target as they are (no selector byte).
 file(GLOB replay_profile ${GRASPCHECK_SOURCE_DIR}/assets/grippers/*.profile.json)
 file(GLOB replay_scene ${GRASPCHECK_SOURCE_DIR}/assets/scenes/*.json)
@@ -50,6 +52,7 @@ if(GRASPCHECK_FUZZ)
     set_target_properties(${t}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   endforeach()
   target_sources(contacts_fuzzer PRIVATE ${contacts_cli_sources})
+  target_link_libraries(contacts_fuzzer PRIVATE CLI11::CLI11)
   add_custom_target(fuzzers)
   foreach(t ${GRASPCHECK_FUZZ_TARGETS})
     add_dependencies(fuzzers ${t}_fuzzer)

@@ -1,6 +1,6 @@
-// A contacts file (`graspcheck quality CONTACTS.json`, docs/metrics.md) on hostile bytes. Its
-// reader lives in the quality command (validation/cli/cmd_quality.cpp), so the target runs that
-// command in-process: parse, then every wrench-space metric but the 6-D hull volume
+// A contacts file (`graspcheck quality CONTACTS.json`, docs/metrics.md) on hostile bytes. The
+// target runs the quality command in-process (its JSON parse, then planner's
+// QualityInputFromJson), then every wrench-space metric but the 6-D hull volume
 // (--no-volume; its cost is bounded by issue 18 item 3, not by the reader).
 #include "tests/fuzz/fuzz_util.h"
 #include "validation/cli/command.h"
