@@ -200,9 +200,10 @@ FingerClosure CloseOneFinger(const GripperModel& model, const GripperCollision& 
                              const ContactParams& params) {
   FingerClosure out;
   const FingerSpec& spec = model.profile.fingers[f];
-  const GripperJoint& joint = model.joints[spec.joint_index];
+  double lower = 0, upper = 0;
+  FingerJointRange(model, f, &lower, &upper);  // a follower moves over its driver's image
   const double q0 = q_open[spec.joint_index];
-  const double q_limit = spec.close_sign > 0 ? joint.upper : joint.lower;
+  const double q_limit = spec.close_sign > 0 ? upper : lower;
   const double s_max = std::abs(q_limit - q0);
   const double sign = q_limit >= q0 ? 1.0 : -1.0;
   out.q = q_limit;
@@ -359,12 +360,8 @@ GripperCollision BuildGripperCollision(const GripperModel& model) {
 
 void SetFingerValue(const GripperModel& model, const GripperCollision& gc, int finger, double value,
                     GripperConfiguration* q) {
-  const int j = model.profile.fingers[finger].joint_index;
-  (*q)[j] = value;
-  for (int k = 0; k < model.num_joints(); ++k) {
-    const auto& jk = model.joints[k];
-    if (jk.mimic_of == j && !gc.finger_joint_set[k]) (*q)[k] = jk.mimic_multiplier * value + jk.mimic_offset;
-  }
+  (void)gc;  // the chain a finger moves is the model's (SetFingerJoint)
+  SetFingerJoint(model, finger, value, q);
 }
 
 ClosureResult CloseFingers(const GripperModel& model, const GripperCollision& gc, const MeshBvh& target_O,

@@ -54,13 +54,17 @@ struct GripperJoint {
   int mimic_of = -1;              // index of the joint it mimics, -1 if none
   double mimic_multiplier = 1.0;  // q = multiplier * q_mimicked + offset
   double mimic_offset = 0.0;
+  // A mimic follower whose target (over its driver's range) leaves its own <limit>: the
+  // kinematics win. Planner and simulator both ignore this joint's limits (warned at load).
+  bool limits_ignored = false;
 };
 
 // How to use a URDF as a grasping hand. Stored as a small JSON file next to the URDF;
 // the format is documented in docs/gripper_profile.md.
 struct FingerSpec {
-  std::string joint;      // the joint that moves the finger; may be a mimic joint (it then
-                          // follows its leader under ApplyMimic, but can be swept on its own)
+  std::string joint;      // the joint that moves the finger; may be a mimic follower: the
+                          // finger is then moved through its driver (MimicDriver), and every
+                          // follower of that driver in the finger's chain is derived
   int joint_index = -1;   // resolved index into GripperModel::joints
   double close_sign = 1;  // +1: closing increases the joint value; -1: decreases it
   std::vector<std::string> pad_links;  // links whose geometry touches the object
@@ -90,6 +94,9 @@ struct GripperModel {
   int root_link = -1;
   int palm_link = -1;
   std::vector<std::string> warnings;  // e.g. fallback inertia used, visual mesh missing
+  // [num_joints] the profile finger whose chain a joint belongs to (SetFingerJoint), -1 none.
+  // Filled by LoadGripper (ResolveFingerChains); hand-built models may leave it empty.
+  std::vector<int> joint_finger;
 
   int FindLink(const std::string& name) const;
   int FindJoint(const std::string& name) const;
@@ -101,6 +108,47 @@ struct GripperModel {
 using GripperConfiguration = Eigen::VectorXd;  // [num_joints]
 
 void ApplyMimic(const GripperModel& model, GripperConfiguration* q);
+
+// The end of joint i's mimic chain (i itself when it mimics nothing), with the composed map
+// q_i = multiplier * q_driver + offset.
+struct MimicDriver {
+  int joint = -1;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+MimicDriver DriverOf(const GripperModel& model, int joint);
+
+// The range [lower, upper] a finger's joint really moves over: its own limits for a driver,
+// the image of the driver's limits for a mimic follower (the kinematics win over the
+// follower's own <limit>, docs/gripper_profile.md).
+void FingerJointRange(const GripperModel& model, int finger, double* lower, double* upper);
+
+// Sets finger `finger`'s joint to `value` and derives, from the driver value this implies,
+// every follower of the same driver that belongs to this finger: the joints on the path from
+// its pad links to the root, and linkage joints (followers on no finger's path, e.g. the
+// Robotiq's inner knuckle) nearest to this finger's joint. Joints that are themselves profile
+// fingers are left to their own finger. The driver joint is set only when it is this finger's.
+void SetFingerJoint(const GripperModel& model, int finger, double value, GripperConfiguration* q);
+
+// A closed kinematic loop that the URDF (a tree) cuts open: a point fixed in link_a coincides
+// with a point fixed in link_b over the whole closing range (the Robotiq's inner knuckle pinned
+// to its inner finger). link_a is a mimic follower's leaf link off every pad path, link_b a
+// link of the same finger's pad chain. The simulator pins the two points together.
+struct LinkageClosure {
+  int link_a = -1, link_b = -1;
+  Eigen::Vector3d p_A = Eigen::Vector3d::Zero();  // the pin in link_a's frame, m
+  Eigen::Vector3d p_B = Eigen::Vector3d::Zero();  // the pin in link_b's frame, m
+  double residual = 0;  // m, largest mismatch of the two points over the sampled range
+};
+// Loops whose pin stays within kLinkageTolerance over the range and lies within kLinkageReach
+// of both links' collision geometry.
+constexpr double kLinkageTolerance = 5e-4;  // m
+constexpr double kLinkageReach = 0.01;      // m
+std::vector<LinkageClosure> FindLinkageClosures(const GripperModel& model);
+
+// Fills model->joint_finger (the ownership SetFingerJoint uses); needs joint_index and
+// pad_link_indices resolved.
+void ResolveFingerChains(GripperModel* model);
 
 // Fully open and fully closed configurations (every finger at its open / closed limit).
 GripperConfiguration OpenConfiguration(const GripperModel& model);

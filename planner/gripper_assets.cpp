@@ -308,6 +308,30 @@ void FrankaHand(std::map<std::string, std::string>* files) {
   (*files)["grippers/franka_hand.profile.json"] = ProfileText(p);
 }
 
+// The real Robotiq 2F-85: revolute fingers, five mimic followers of finger_joint and a
+// four-bar per finger (inner knuckle to inner finger), as ros-industrial ships it.
+void Robotiq2f85(std::map<std::string, std::string>* files) {
+  Json p;
+  p["name"] = "robotiq_2f85";
+  p["comment"] =
+      "Robotiq 2F-85 from ../shared/corpus/grippers/robotiq_2f85 (ros-industrial-attic/robotiq, not copied). "
+      "finger_joint drives; right_outer_knuckle_joint is its mimic follower, moved through it. No <inertial>: "
+      "links get the documented fallback inertia.";
+  p["urdf"] = "package://robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model.urdf";
+  p["package_paths"] = {"../../../shared/corpus/grippers/robotiq_2f85"};
+  p["palm_link"] = "robotiq_arg2f_base_link";
+  p["fingers"] = Json::array({Finger("finger_joint", 1, {"left_inner_finger_pad"}),
+                              Finger("right_outer_knuckle_joint", 1, {"right_inner_finger_pad"})});
+  p["approach_axis"] = {0, 0, 1};
+  p["closing_axis"] = {0, 1, 0};
+  p["max_grip_force"] = 70;
+  p["friction"] = 0.5;
+  p["pregrasp_distance"] = 0.05;
+  p["max_opening"] = 0.085;
+  p["fallback_density"] = 1000;
+  (*files)["grippers/robotiq_2f85.profile.json"] = ProfileText(p);
+}
+
 Status WriteAll(const std::string& asset_dir, const std::map<std::string, std::string>& files) {
   for (const auto& [rel, text] : files) {
     const std::filesystem::path path = std::filesystem::path(asset_dir) / rel;
@@ -324,6 +348,7 @@ std::map<std::string, std::string> GripperAssetFiles() {
   ParallelJaw(&files);
   ThreeContact(&files);
   FrankaHand(&files);
+  Robotiq2f85(&files);
   return files;
 }
 

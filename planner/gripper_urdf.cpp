@@ -44,6 +44,7 @@ constexpr double kDefaultFallbackDensity = 1000.0;  // kg/m^3, a nominal plastic
 constexpr double kEmptyLinkMass = 1e-3;    // kg, links with neither inertial nor geometry
 constexpr double kEmptyLinkBox = 0.01;     // m, cube whose inertia such a link gets
 constexpr double kUnitTol = 1e-9;          // |axis| must be within this of a non-zero vector
+constexpr const char* kMillimetreWarning = "looks like millimetres";  // planner/mesh_io.cpp's units guess
 
 std::string Join(const std::vector<std::string>& items, const std::string& sep) {
   std::string out;
@@ -289,8 +290,14 @@ Status BuildGeometry(const urdf::Geometry& geometry, const urdf::Pose& origin, c
       const Expected<LoadedMesh>& loaded = ctx.cache->Get(out->mesh_path);
       if (!loaded.ok()) return MakeError(loaded.error().code, what + ": " + loaded.error().message);
       // Open or repaired collision meshes matter (contacts, fallback volume); visuals do not.
+      // The loader's units guess is about the file alone; a URDF that scales the mesh has said
+      // what its units are (the Robotiq's millimetre meshes at scale 0.001).
+      const bool scaled = (out->mesh_scale.array() != 1.0).any();
       if (collision) {
-        for (const std::string& w : loaded->report.warnings) ctx.warnings->push_back(what + " (" + m.filename + "): " + w);
+        for (const std::string& w : loaded->report.warnings) {
+          if (scaled && w.rfind(kMillimetreWarning, 0) == 0) continue;
+          ctx.warnings->push_back(what + " (" + m.filename + "): " + w);
+        }
       }
       if (collision && !loaded->report.closed)
         ctx.warnings->push_back(what + " (" + m.filename + ") is not closed: its volume (fallback inertia) is approximate");
@@ -586,6 +593,22 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
       f.pad_link_indices.push_back(idx);
     }
   }
+  // Mimic followers whose target, over the driver's range, leaves their own limits (the
+  // Robotiq's inner fingers: limits [0, 0.8757], multiplier -1). The kinematics win: planner
+  // and simulator both derive the follower from its driver and ignore its limits.
+  for (GripperJoint& jt : model.joints) {
+    if (jt.mimic_of < 0 || jt.type == GripperJoint::Type::kFixed || jt.type == GripperJoint::Type::kContinuous) continue;
+    const MimicDriver d = DriverOf(model, static_cast<int>(&jt - model.joints.data()));
+    const GripperJoint& dj = model.joints[d.joint];
+    const double a = d.multiplier * dj.lower + d.offset, b = d.multiplier * dj.upper + d.offset;
+    constexpr double kLimitSlack = 1e-9;  // m or rad: rounding of the URDF's decimals
+    if (std::min(a, b) < jt.lower - kLimitSlack || std::max(a, b) > jt.upper + kLimitSlack) {
+      jt.limits_ignored = true;
+      model.warnings.push_back("joint '" + jt.name + "' mimics '" + dj.name + Fmt("' with target range [%g, %g]", std::min(a, b), std::max(a, b)) +
+                               Fmt(" outside its limits [%g, %g]: the mimic kinematics are honoured, its limits ignored", jt.lower, jt.upper));
+    }
+  }
+  ResolveFingerChains(&model);
   if (std::fabs(profile.approach_G.dot(profile.closing_G)) > 1e-6)
     model.warnings.push_back("profile: approach_axis and closing_axis are not perpendicular");
   return model;

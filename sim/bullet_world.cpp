@@ -329,7 +329,8 @@ BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   const double big_impulse = 1e4 * dt;  // 10 kN: never the limiting factor
   for (int i = 0; i < n; ++i) {
     const GripperJoint& j = g.joints[ctx.mb_links[i].joint];
-    if (j.type == GripperJoint::Type::kPrismatic || j.type == GripperJoint::Type::kRevolute) {
+    // A follower whose limits contradict its mimic keeps the kinematics (as the planner does).
+    if ((j.type == GripperJoint::Type::kPrismatic || j.type == GripperJoint::Type::kRevolute) && !j.limits_ignored) {
       auto lim = std::make_unique<btMultiBodyJointLimitConstraint>(hand_.get(), i, j.lower, j.upper);
       lim->setMaxAppliedImpulse(big_impulse);
       world_->addMultiBodyConstraint(lim.get());
@@ -352,11 +353,22 @@ BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
       }
     }
   }
+  // Closed linkages: each loop pinned by a point-to-point constraint between its two links.
+  for (const MbLoop& loop : ctx.loops) {
+    auto p2p = std::make_unique<btMultiBodyPoint2Point>(hand_.get(), loop.mb_a, hand_.get(), loop.mb_b,
+                                                        ToBt(loop.p_a_Lb), ToBt(loop.p_b_Lb));
+    p2p->setMaxAppliedImpulse(big_impulse);
+    world_->addMultiBodyConstraint(p2p.get());
+    constraints_.push_back(std::move(p2p));
+  }
   // Finger motors: velocity targets, impulse capped at grip force * dt (force-limited).
   const int fingers = static_cast<int>(g.profile.fingers.size());
   finger_motors_.assign(fingers, nullptr);
   finger_mb_.assign(fingers, -1);
   squeeze_.assign(fingers, 0.0);
+  FingerDrive default_drive;
+  default_drive.effort = ctx.grip_force;
+  drives_.assign(fingers, default_drive);
   for (int i = 0; i < n; ++i) {
     const int f = ctx.mb_links[i].finger;
     if (f < 0) continue;
@@ -429,6 +441,7 @@ WorldState BulletWorld::Save() const {
   }
   s.squeeze = squeeze_;
   s.exemptions = exemptions_;
+  s.drives = drives_;
   s.time = time_;
   ForEachHandPoint(*dispatcher_, object_.get(),
                    [&](const btMultiBodyLinkCollider& col, const btManifoldPoint& cp, bool object_first) {
@@ -457,6 +470,7 @@ void BulletWorld::Restore(const WorldState& s) {
     hand_->setJointVel(i, s.qd[i]);
   }
   UpdateHandKinematics();
+  for (size_t f = 0; f < s.drives.size() && f < drives_.size(); ++f) SetFingerDrive(static_cast<int>(f), s.drives[f]);
   for (size_t f = 0; f < s.squeeze.size() && f < squeeze_.size(); ++f)
     if (s.squeeze[f] > 0) SetFingerSqueeze(static_cast<int>(f), s.squeeze[f]);
   time_ = s.time;
@@ -508,11 +522,18 @@ void BulletWorld::CommandPalm(const Eigen::Isometry3d& X_WG_target) {
   hand_->setBaseOmega(ToBt(w));
 }
 
+void BulletWorld::SetFingerDrive(int finger, const FingerDrive& drive) {
+  if (finger < 0 || finger >= static_cast<int>(drives_.size())) return;
+  drives_[finger] = drive;
+  if (finger_motors_[finger] && squeeze_[finger] <= 0)
+    finger_motors_[finger]->setMaxAppliedImpulse(drive.effort * ctx_.params.world.time_step);
+}
+
 void BulletWorld::SetFingerSpeed(int finger, double speed) {
   if (finger < 0 || finger >= static_cast<int>(finger_motors_.size()) || !finger_motors_[finger]) return;
   if (squeeze_[finger] > 0) return;
   const double sign = ctx_.gripper->profile.fingers[finger].close_sign >= 0 ? 1.0 : -1.0;
-  finger_motors_[finger]->setVelocityTarget(sign * speed, 1.0);
+  finger_motors_[finger]->setVelocityTarget(sign * speed * drives_[finger].speed_scale, 1.0);
 }
 
 void BulletWorld::SetFingerSqueeze(int finger, double level) {
@@ -536,7 +557,7 @@ Status BulletWorld::Step() {
   for (size_t f = 0; f < squeeze_.size(); ++f) {
     if (squeeze_[f] <= 0) continue;
     const double sign = ctx_.gripper->profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
-    hand_->addJointTorque(finger_mb_[f], sign * squeeze_[f] * ctx_.grip_force);
+    hand_->addJointTorque(finger_mb_[f], sign * squeeze_[f] * drives_[f].effort);
   }
   std::chrono::steady_clock::time_point t0;
   if (ctx_.time_stepping) t0 = std::chrono::steady_clock::now();

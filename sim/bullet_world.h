@@ -14,6 +14,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
 #include "planner/collision.h"
 #include "planner/contacts.h"
@@ -34,6 +35,23 @@ struct MbLink {
   int model_link = -1;   // its child link
   int parent = -1;       // Bullet parent index (-1 = base)
   int finger = -1;       // profile finger whose joint this is, -1 if none
+};
+
+// A closed linkage loop (planner FindLinkageClosures) pinned in Bullet: a point fixed in link
+// mb_a coincides with one fixed in mb_b (Bullet link frames Lb; -1 = base).
+struct MbLoop {
+  int mb_a = -1, mb_b = -1;
+  Eigen::Vector3d p_a_Lb = Eigen::Vector3d::Zero(), p_b_Lb = Eigen::Vector3d::Zero();
+};
+
+// How one finger joint is driven, in the joint's own units: a prismatic joint pushes with the
+// grip force F (N) at the commanded pad speed (m/s); a revolute joint with the torque that
+// makes its pad press with F (F times the pad's lever arm at the planned contact, N m) at the
+// pad speed divided by that lever arm (rad/s).
+struct FingerDrive {
+  double effort = 0;      // N (prismatic) or N m (revolute): the squeeze and the motor's cap
+  double speed_scale = 1; // joint units per metre of pad travel (1, or 1 / lever arm)
+  double lever_arm = 0;   // m, revolute only: pad normal displacement per radian
 };
 
 class SimContext {
@@ -58,11 +76,14 @@ class SimContext {
   std::vector<std::unique_ptr<btCollisionShape>> link_shapes;  // [model links], may be null
   std::vector<std::unique_ptr<btCollisionShape>> link_shape_parts;  // owned children
   std::vector<int> finger_of_model_link;        // [model links] finger moving it, -1 = palm
+  std::vector<MbLoop> loops;                    // closed linkages (four-bars), pinned
   Eigen::Isometry3d X_GRoot = Eigen::Isometry3d::Identity();  // root link in the palm frame
   // Exact geometry for the start check (only when the object's mesh was given).
   std::unique_ptr<MeshBvh> exact_object_O;
   std::unique_ptr<GripperCollision> exact_hand;
   int hull_vertices = 0;
+  int gripper_hull_vertices = 0, gripper_hull_vertices_exact = 0;
+  double gripper_hull_deviation = 0;  // m
   // Benchmark floor: monotonic-clock time inside stepSimulation (only while time_stepping is set).
   bool time_stepping = false;
   mutable double stepping_seconds = 0;
@@ -98,6 +119,7 @@ struct WorldState {
   btVector3 base_v, base_w;
   std::vector<double> q, qd;           // [mb links]
   std::vector<double> squeeze;         // [fingers] force mode level in [0, 1] (0 = velocity mode)
+  std::vector<FingerDrive> drives;     // [fingers] as set by SetFingerDrive
   std::vector<SavedContact> contacts;  // object-hand manifold points with their impulses
   StartExemptions exemptions;
   double time = 0;
@@ -128,11 +150,15 @@ class BulletWorld {
 
   // The palm reaches X_WG_target at the end of the next step (velocity command).
   void CommandPalm(const Eigen::Isometry3d& X_WG_target);
-  // Closing speed per finger joint (> 0 closes), force-limited at the grip force.
+  // The finger's drive in its joint's units (default: the grip force, scale 1).
+  void SetFingerDrive(int finger, const FingerDrive& drive);
+  const FingerDrive& finger_drive(int finger) const { return drives_[finger]; }
+  // Closing pad speed per finger (m/s, > 0 closes; the joint turns at speed * speed_scale),
+  // force-limited at the drive's effort.
   void SetFingerSpeed(int finger, double speed);
-  // Force mode: the finger joint is pushed closed by exactly the grip force (an applied joint
-  // force, not a velocity motor whose force depends on solver convergence).
-  void SetFingerSqueeze(int finger, double level = 1.0);  // force = level * grip force
+  // Force mode: the finger joint is pushed closed by exactly the drive's effort (an applied
+  // joint force or torque, not a velocity motor whose force depends on solver convergence).
+  void SetFingerSqueeze(int finger, double level = 1.0);  // effort = level * drive effort
   bool squeezing(int finger) const { return squeeze_[finger] > 0; }
   void SetObjectGravity(const Eigen::Vector3d& g_W);
   // Constant external wrench at the object's COM, world frame; re-applied every step.
@@ -178,6 +204,7 @@ class BulletWorld {
   std::vector<int> finger_mb_;                          // [fingers] Bullet link of the finger joint
   std::vector<double> squeeze_;                         // [fingers] level, 0 = velocity mode
   StartExemptions exemptions_;   // reached by the hull algorithm through the object's user pointer
+  std::vector<FingerDrive> drives_;                     // [fingers]
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d wrench_f_ = Eigen::Vector3d::Zero(), wrench_tau_ = Eigen::Vector3d::Zero();
   double time_ = 0;

@@ -108,6 +108,49 @@ std::shared_ptr<GripperModel> MakeCalibrationJaw(double grip_force, double mu, c
   return g;
 }
 
+std::shared_ptr<GripperModel> MakeRevoluteCalibrationJaw(double grip_force, double mu, const RevoluteJawGeometry& rj) {
+  JawGeometry jg;
+  jg.pad_width = rj.pad_width;
+  jg.pad_length = rj.pad_length;
+  jg.pad_z0 = rj.pad_z0;
+  jg.finger_thickness = rj.finger_thickness;
+  auto g = MakeCalibrationJaw(grip_force, mu, jg);
+  for (int side = 0; side < 2; ++side) {
+    GripperJoint& j = g->joints[side];
+    j.type = GripperJoint::Type::kRevolute;
+    j.axis_J = -Eigen::Vector3d::UnitX();  // +q turns the finger's +z toward its +y: outward
+    j.lower = rj.close_angle;
+    j.upper = rj.open_angle;
+    j.effort = grip_force * (rj.pad_z0 + 0.5 * rj.pad_length);
+    j.velocity = 2.0;
+    // The joint frame at the hinge; the right one turned 180 deg about z as in the prismatic jaw.
+    j.X_PJ.translation() = (side == 0 ? 1.0 : -1.0) * rj.hinge_half_width * Eigen::Vector3d::UnitY();
+  }
+  g->profile.name = "calibration_revolute_jaw";
+  g->profile.max_opening = 2 * (rj.hinge_half_width + (rj.pad_z0 + rj.pad_length) * std::sin(rj.open_angle));
+  return g;
+}
+
+GraspCandidate RevolutePinchAt(const Eigen::Vector3d& p_O, const RevoluteJawGeometry& rj) {
+  GraspCandidate c;
+  c.X_OG.setIdentity();
+  const double z_c = rj.pad_z0 + 0.5 * rj.pad_length;
+  c.X_OG.translation() = p_O - Eigen::Vector3d(0, 0, z_c);
+  c.q_open = Eigen::Vector2d(rj.open_angle, rj.open_angle);
+  c.q_grasp = Eigen::Vector2d(0, 0);
+  c.opening = 2 * rj.hinge_half_width;
+  for (int f = 0; f < 2; ++f) {
+    Contact k;
+    k.finger = f;
+    const double side = f == 0 ? 1.0 : -1.0;
+    k.p_OC_O = p_O + side * rj.hinge_half_width * Eigen::Vector3d::UnitY();
+    k.nhat_C_O = -side * Eigen::Vector3d::UnitY();
+    c.contacts.push_back(k);
+  }
+  c.quality.force_closure = true;
+  return c;
+}
+
 SimObject MakeBoxObject(const Eigen::Vector3d& size) {
   SimObject o;
   o.name = "box";
@@ -156,25 +199,27 @@ GraspCandidate PinchAt(const Eigen::Vector3d& p_O, double half_width, const JawG
 
 namespace {
 
-// Outcome of close + gravity along +x for a box of the given mass.
-Outcome PinchedBoxUnderGravityX(double mass, double mu, double F, const SimParams& base) {
+// Outcome of close + gravity along +x for a box of the given mass, pinched by the prismatic or
+// the revolute jaw.
+Outcome PinchedBoxUnderGravityX(double mass, double mu, double F, const SimParams& base, bool revolute) {
   SimParams p = base;
   p.material.mass_override = mass;
   p.material.friction = mu;
   p.material.grip_force = F;
   const Eigen::Vector3d size(0.04, 0.05, 0.04);
-  auto ctx = MakeSimContext(MakeCalibrationJaw(F, mu), MakeBoxObject(size), p);
+  auto ctx = MakeSimContext(revolute ? MakeRevoluteCalibrationJaw(F, mu) : MakeCalibrationJaw(F, mu),
+                            MakeBoxObject(size), p);
   if (!ctx.ok()) return Outcome::kUnstable;
   // gravity6's +x direction alone: the first sub-outcome.
-  TrialRecord rec = RunTrial(**ctx, PinchAt(Eigen::Vector3d::Zero(), 0.5 * size.y()), {"close", "gravity6"});
+  const GraspCandidate grasp =
+      revolute ? RevolutePinchAt(Eigen::Vector3d::Zero()) : PinchAt(Eigen::Vector3d::Zero(), 0.5 * size.y());
+  TrialRecord rec = RunTrial(**ctx, grasp, {"close", "gravity6"});
   if (rec.protocols.size() < 2 || rec.protocols[0].outcome != Outcome::kHeld) return Outcome::kInvalidStart;
   const std::string& s = rec.protocols[1].sub_outcomes.at(0);  // "+x:held"
   return ParseOutcome(s.substr(s.find(':') + 1));
 }
 
-}  // namespace
-
-SlipThresholdResult CalibrateSlipThreshold(double mu, double F, const SimParams& params, int iterations) {
+SlipThresholdResult BisectSlipThreshold(double mu, double F, const SimParams& params, int iterations, bool revolute) {
   SlipThresholdResult r;
   r.mu = mu;
   r.grip_force = F;
@@ -182,12 +227,12 @@ SlipThresholdResult CalibrateSlipThreshold(double mu, double F, const SimParams&
   r.predicted_mass = 2 * mu * F / g;
   double lo = 0.5 * r.predicted_mass, hi = 1.5 * r.predicted_mass;
   // Widen until the bracket holds at lo and fails at hi (at most a few times).
-  for (int i = 0; i < 3 && PinchedBoxUnderGravityX(lo, mu, F, params) != Outcome::kHeld; ++i, ++r.trials) lo *= 0.5;
-  for (int i = 0; i < 3 && PinchedBoxUnderGravityX(hi, mu, F, params) == Outcome::kHeld; ++i, ++r.trials) hi *= 1.5;
+  for (int i = 0; i < 3 && PinchedBoxUnderGravityX(lo, mu, F, params, revolute) != Outcome::kHeld; ++i, ++r.trials) lo *= 0.5;
+  for (int i = 0; i < 3 && PinchedBoxUnderGravityX(hi, mu, F, params, revolute) == Outcome::kHeld; ++i, ++r.trials) hi *= 1.5;
   r.trials += 2;
   for (int i = 0; i < iterations; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (PinchedBoxUnderGravityX(mid, mu, F, params) == Outcome::kHeld ? lo : hi) = mid;
+    (PinchedBoxUnderGravityX(mid, mu, F, params, revolute) == Outcome::kHeld ? lo : hi) = mid;
     ++r.trials;
   }
   r.bracket_low = lo;
@@ -195,6 +240,16 @@ SlipThresholdResult CalibrateSlipThreshold(double mu, double F, const SimParams&
   r.sim_mass = 0.5 * (lo + hi);
   r.relative_error = r.sim_mass / r.predicted_mass - 1;
   return r;
+}
+
+}  // namespace
+
+SlipThresholdResult CalibrateSlipThreshold(double mu, double F, const SimParams& params, int iterations) {
+  return BisectSlipThreshold(mu, F, params, iterations, false);
+}
+
+SlipThresholdResult CalibrateRevoluteSlipThreshold(double mu, double F, const SimParams& params, int iterations) {
+  return BisectSlipThreshold(mu, F, params, iterations, true);
 }
 
 ProtocolCheck CheckFrictionlessSphereDrops(const SimParams& base) {

@@ -27,6 +27,26 @@ struct JawGeometry {
 };
 std::shared_ptr<GripperModel> MakeCalibrationJaw(double grip_force, double mu, const JawGeometry& jaw = {});
 
+// Revolute jaw: the same palm, two fingers hinged at y = +-hinge_half_width on the palm face
+// (z = 0), turning about x; at q = 0 a finger stands along +z with its pad's inner face in the
+// plane y = +-hinge_half_width; q > 0 tilts it outward (opening), closing decreases q. The pad
+// spans z in [pad_z0, pad_z0 + pad_length] of the finger, so its lever arm at the pad centre is
+// pad_z0 + pad_length / 2.
+struct RevoluteJawGeometry {
+  double hinge_half_width = 0.025;  // m: the pads are flush with a 50 mm wide box at q = 0
+  double open_angle = 0.4;          // rad, upper limit (open)
+  double close_angle = -0.2;        // rad, lower limit
+  // m. The pad is a 4 mm rib at the box's COM height: a rigid tilting pad bears on one edge, and
+  // with a 20 mm pad that edge sits 10 mm off the COM, so the pinch would fail by spinning
+  // about the pad normal before it slips (a real pad is compliant and bears flat).
+  double pad_width = 0.02, pad_length = 0.004, pad_z0 = 0.043, finger_thickness = 0.01;
+};
+std::shared_ptr<GripperModel> MakeRevoluteCalibrationJaw(double grip_force, double mu,
+                                                         const RevoluteJawGeometry& jaw = {});
+// Grasp of the revolute jaw whose pads meet at p_O (q = 0 at the touch), with a planned contact
+// at each pad centre (inward normals +-y) for the lever arm.
+GraspCandidate RevolutePinchAt(const Eigen::Vector3d& p_O, const RevoluteJawGeometry& jaw = {});
+
 // Box of full extents `size` centred at O (principal axes = O axes), exact mass properties.
 SimObject MakeBoxObject(const Eigen::Vector3d& size);
 // Sphere of radius r (a 162-point polyhedral approximation), exact sphere mass properties.
@@ -44,6 +64,9 @@ struct SlipThresholdResult {
 };
 // Box pinched through its COM, gravity along the pads (+x); bisection over the box mass.
 SlipThresholdResult CalibrateSlipThreshold(double mu, double grip_force, const SimParams& params, int iterations = 7);
+// The same with the revolute jaw: F is the pad force (the joint torque is F times the lever arm).
+SlipThresholdResult CalibrateRevoluteSlipThreshold(double mu, double grip_force, const SimParams& params,
+                                                   int iterations = 7);
 
 struct ProtocolCheck {
   std::string name;

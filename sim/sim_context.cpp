@@ -1,5 +1,6 @@
 // Building a SimContext: Bullet shapes for the object (polyhedral hulls in a compound, child
 // transforms place the principal frame at the body origin) and the gripper's multibody layout.
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -25,6 +26,51 @@ std::unique_ptr<btConvexHullShape> MakeHull(const std::vector<Eigen::Vector3d>& 
   return hull;
 }
 
+// n unit directions spread evenly over the sphere (Fibonacci lattice).
+std::vector<Eigen::Vector3d> SphereDirections(int n) {
+  std::vector<Eigen::Vector3d> d;
+  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    d.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return d;
+}
+
+double Support(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& d) {
+  double h = -1e300;
+  for (const auto& p : pts) h = std::max(h, p.dot(d));
+  return h;
+}
+
+// GripperHullBudget's simplification of one hull (its vertices); returns the points to use and
+// the Hausdorff distance to the exact hull (0 when kept exact).
+std::vector<Eigen::Vector3d> SimplifyHull(const std::vector<Eigen::Vector3d>& hull, const GripperHullBudget& budget,
+                                          double* deviation) {
+  *deviation = 0;
+  if (!budget.simplify || static_cast<int>(hull.size()) <= budget.min_vertices) return hull;
+  static const std::vector<Eigen::Vector3d> kProbe = SphereDirections(2000);
+  for (int k = budget.min_vertices; k < static_cast<int>(hull.size()); k *= 2) {
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<char> taken(hull.size(), 0);
+    for (const Eigen::Vector3d& d : SphereDirections(k)) {
+      size_t best = 0;
+      for (size_t i = 1; i < hull.size(); ++i)
+        if (hull[i].dot(d) > hull[best].dot(d)) best = i;
+      if (!taken[best]) pts.push_back(hull[best]);
+      taken[best] = 1;
+    }
+    if (pts.size() >= hull.size()) break;
+    double dev = 0;
+    for (const Eigen::Vector3d& d : kProbe) dev = std::max(dev, Support(hull, d) - Support(pts, d));
+    if (dev <= budget.max_deviation) {
+      *deviation = dev;
+      return pts;
+    }
+  }
+  return hull;
+}
+
 bool FiniteVector(const Eigen::Vector3d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 }  // namespace
@@ -42,7 +88,8 @@ CollisionShape SingleHullShape(const TriangleMesh& mesh_O, double mesh_volume) {
 }
 
 Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const GripperModel> gripper,
-                                                     const SimObject& object, const SimParams& params) {
+                                                     const SimObject& object, const SimParams& params,
+                                                     const GripperHullBudget& hull_budget) {
   if (!gripper) return MakeError(ErrorCode::kInvalidArgument, "no gripper model");
   const GripperModel& g = *gripper;
   const WorldParams& wp = params.world;
@@ -136,6 +183,9 @@ Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const Gripp
     while (cur >= 0 && ctx->mb_links[cur].finger < 0) cur = ctx->mb_links[cur].parent;
     ctx->finger_of_model_link[l.model_link] = cur >= 0 ? ctx->mb_links[cur].finger : -1;
   }
+  // Closed linkages cut open by the URDF tree, pinned in the world (Bullet link frames Lb are
+  // the link frames moved to the COM; p_LLcm is filled below, so convert after it).
+  const std::vector<LinkageClosure> closures = FindLinkageClosures(g);
   // Palm pose relative to the root: only fixed joints may lie between them.
   const int palm = g.palm_link >= 0 ? g.palm_link : root;
   {
@@ -174,6 +224,15 @@ Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const Gripp
     ctx->link_mass[l] = m;
     ctx->link_inertia[l] = I;
   }
+  for (const LinkageClosure& c : closures) {
+    MbLoop loop;
+    loop.mb_a = ctx->mb_of_model_link[c.link_a];
+    loop.mb_b = ctx->mb_of_model_link[c.link_b];
+    if (loop.mb_a == -2 || loop.mb_b == -2 || loop.mb_a == loop.mb_b) continue;
+    loop.p_a_Lb = c.p_A - ctx->p_LLcm[c.link_a];
+    loop.p_b_Lb = c.p_B - ctx->p_LLcm[c.link_b];
+    ctx->loops.push_back(loop);
+  }
   // Link collision shapes in the Bullet link frame Lb (at the COM, axes of L).
   ctx->link_shapes.resize(nl);
   for (int l = 0; l < nl; ++l) {
@@ -186,6 +245,25 @@ Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const Gripp
       if (pts.size() >= 4) parts.push_back(std::move(pts));
     }
     if (parts.empty()) continue;
+    bool pad = false;
+    for (const FingerSpec& f : g.profile.fingers)
+      for (int pl : f.pad_link_indices) pad |= pl == l;
+    for (auto& pts : parts) {
+      // The exact hull's vertices first (Bullet's own hull), then the budgeted simplification.
+      auto exact = MakeHull(pts, wp.collision_margin);
+      std::vector<Eigen::Vector3d> hull;
+      for (int i = 0; i < exact->getNumPoints(); ++i) {
+        const btVector3& v = exact->getUnscaledPoints()[i];
+        hull.emplace_back(v.x(), v.y(), v.z());
+      }
+      ctx->gripper_hull_vertices_exact += static_cast<int>(hull.size());
+      double deviation = 0;
+      std::vector<Eigen::Vector3d> simple = pad ? hull : SimplifyHull(hull, hull_budget, &deviation);
+      ctx->gripper_hull_deviation = std::max(ctx->gripper_hull_deviation, deviation);
+      ctx->gripper_hull_vertices += static_cast<int>(simple.size());
+      // An unchanged hull keeps its input points (and so Bullet's exact same shape).
+      if (simple.size() < hull.size()) pts = std::move(simple);
+    }
     if (parts.size() == 1) {
       auto hull = MakeHull(parts[0], wp.collision_margin);
       ctx->link_shapes[l] = std::move(hull);
@@ -222,6 +300,9 @@ SimContextInfo GetSimContextInfo(const SimContext& c) {
   info.object_pieces = static_cast<int>(c.object_pieces.size());
   info.object_hull_vertices = c.hull_vertices;
   info.gripper_links = static_cast<int>(c.mb_links.size()) + 1;
+  info.gripper_hull_vertices = c.gripper_hull_vertices;
+  info.gripper_hull_vertices_exact = c.gripper_hull_vertices_exact;
+  info.gripper_hull_deviation = c.gripper_hull_deviation;
   for (const MbLink& l : c.mb_links)
     if (c.gripper->joints[l.joint].type != GripperJoint::Type::kFixed) ++info.gripper_dofs;
   return info;

@@ -222,27 +222,82 @@ SimState Capture(const BulletWorld& w, const std::string& label, double t, Outco
 }
 
 // Open configuration when the grasp carries none: every finger at its open limit, mimics applied.
-Eigen::VectorXd DefaultOpen(const GripperModel& g) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(g.num_joints());
-  for (int i = 0; i < g.num_joints(); ++i)
-    if (g.joints[i].type != GripperJoint::Type::kFixed) q[i] = std::clamp(0.0, g.joints[i].lower, g.joints[i].upper);
-  for (const FingerSpec& f : g.profile.fingers) {
-    const int i = f.joint_index >= 0 ? f.joint_index : JointByName(g, f.joint);
-    if (i >= 0) q[i] = f.close_sign > 0 ? g.joints[i].lower : g.joints[i].upper;
-  }
-  for (int i = 0; i < g.num_joints(); ++i) {
-    const GripperJoint& j = g.joints[i];
-    bool is_finger = false;
-    for (const FingerSpec& f : g.profile.fingers)
-      if ((f.joint_index >= 0 ? f.joint_index : JointByName(g, f.joint)) == i) is_finger = true;
-    if (j.mimic_of >= 0 && !is_finger) q[i] = j.mimic_multiplier * q[j.mimic_of] + j.mimic_offset;
-  }
-  return q;
-}
+Eigen::VectorXd DefaultOpen(const GripperModel& g) { return OpenConfiguration(g); }
 
 int FingerJointIndex(const GripperModel& g, int f) {
   const FingerSpec& s = g.profile.fingers[f];
   return s.joint_index >= 0 ? s.joint_index : JointByName(g, s.joint);
+}
+
+// Derivative of a point fixed to `link` with respect to finger f's joint value (its chain
+// derived by SetFingerJoint), in G: the pad's motion per radian (or metre).
+Eigen::Vector3d PointRate(const GripperModel& g, const Eigen::VectorXd& q, int f, int link, const Eigen::Vector3d& p_G) {
+  constexpr double kStep = 1e-6;  // rad (or m): central difference, ~1e-12 m truncation
+  const int ji = FingerJointIndex(g, f);
+  const Eigen::Isometry3d X_GL = ComputeLinkPoses(g, q)[link];
+  const Eigen::Vector3d p_L = X_GL.inverse() * p_G;
+  Eigen::VectorXd qp = q, qm = q;
+  SetFingerJoint(g, f, q[ji] + kStep, &qp);
+  SetFingerJoint(g, f, q[ji] - kStep, &qm);
+  return (ComputeLinkPoses(g, qp)[link] * p_L - ComputeLinkPoses(g, qm)[link] * p_L) / (2 * kStep);
+}
+
+// Each finger's drive for this grasp (FingerDrive). A revolute finger's lever arm is the rate at
+// which its pad presses along the contact normal, d(p_C . n)/dq, at the planned contacts (their
+// weighted mean), or |dp/dq| at the pad's centre when the grasp has no contact for it.
+std::vector<FingerDrive> FingerDrives(const SimContext& ctx, const GraspCandidate& grasp) {
+  const GripperModel& g = *ctx.gripper;
+  const int fingers = static_cast<int>(g.profile.fingers.size());
+  std::vector<FingerDrive> drives(fingers);
+  const Eigen::VectorXd q = grasp.q_grasp.size() == g.num_joints() ? grasp.q_grasp
+                          : grasp.q_open.size() == g.num_joints() ? grasp.q_open : DefaultOpen(g);
+  const Eigen::Isometry3d X_GO = grasp.X_OG.inverse();
+  const auto X_GL = ComputeLinkPoses(g, q);
+  constexpr double kMinLever = 1e-3;   // m: a pad this close to its axis cannot grip
+  constexpr double kGrazing = 0.2;     // normal rate below this share of |dp/dq|: use |dp/dq|
+  for (int f = 0; f < fingers; ++f) {
+    FingerDrive& d = drives[f];
+    d.effort = ctx.grip_force;
+    const int ji = FingerJointIndex(g, f);
+    if (g.joints[ji].type != GripperJoint::Type::kRevolute) continue;
+    const FingerSpec& spec = g.profile.fingers[f];
+    // The pad link nearest to a point (its collision vertices' centroid in G).
+    std::vector<Eigen::Vector3d> pad_centre;
+    for (int l : spec.pad_link_indices) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (const LinkGeometry& geo : g.links[l].collisions)
+        for (const auto& v : geo.mesh_Geo.vertices) {
+          c += X_GL[l] * (geo.X_LGeo * v);
+          ++n;
+        }
+      pad_centre.push_back(n ? Eigen::Vector3d(c / n) : Eigen::Vector3d(X_GL[l].translation()));
+    }
+    auto nearest_pad = [&](const Eigen::Vector3d& p) {
+      size_t best = 0;
+      for (size_t i = 1; i < pad_centre.size(); ++i)
+        if ((pad_centre[i] - p).norm() < (pad_centre[best] - p).norm()) best = i;
+      return best;
+    };
+    double lever = 0, weight = 0;
+    for (const Contact& c : grasp.contacts) {
+      if (c.finger != f || pad_centre.empty()) continue;
+      const Eigen::Vector3d p_G = X_GO * c.p_OC_O, n_G = X_GO.linear() * c.nhat_C_O;
+      const Eigen::Vector3d rate = PointRate(g, q, f, spec.pad_link_indices[nearest_pad(p_G)], p_G);
+      const double normal = std::abs(rate.dot(n_G));
+      lever += c.weight * (normal >= kGrazing * rate.norm() ? normal : rate.norm());
+      weight += c.weight;
+    }
+    if (weight > 0) {
+      lever /= weight;
+    } else if (!pad_centre.empty()) {
+      lever = PointRate(g, q, f, spec.pad_link_indices[0], pad_centre[0]).norm();
+    }
+    d.lever_arm = std::max(lever, kMinLever);
+    d.effort = ctx.grip_force * d.lever_arm;
+    d.speed_scale = 1.0 / d.lever_arm;
+  }
+  return drives;
 }
 
 // State after close, from which every disturbance branches.
@@ -271,8 +326,8 @@ std::string Mm(double m) {
   return buf;
 }
 
-ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Settled* settled,
-                        std::vector<SimState>* states) {
+ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, const std::vector<FingerDrive>& drives,
+                        Settled* settled, std::vector<SimState>* states) {
   const GripperModel& g = *ctx.gripper;
   const CloseParams& cp = ctx.params.close;
   const OutcomeParams& op = ctx.params.outcome;
@@ -345,7 +400,10 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
     r.detail = "start overlap of the collision shapes only (exact meshes clear): " + Mm(r.start_overlap) + ", " +
                std::to_string(r.start_overlap_pairs) + " piece-link pair(s) exempt until apart";
   w.PlaceGripper(X_WG_pre, q_open);
-  for (int f = 0; f < fingers; ++f) w.SetFingerSpeed(f, 0.0);
+  for (int f = 0; f < fingers; ++f) {
+    w.SetFingerDrive(f, drives[f]);
+    w.SetFingerSpeed(f, 0.0);
+  }
 
   // Approach (no disturbance; the object is free and weightless).
   const RelativePose start_ref = Relative(w, ctx);
@@ -366,7 +424,24 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
 
   // Close: fast, then slow within slow_zone of the planned touch; until every finger touches
   // and all are stalled for stall_time.
-  const int close_steps = static_cast<int>(std::ceil(cp.max_close_time / dt));
+  // The close time limit: max_close_time, or longer when the planned closing needs it at the
+  // commanded pad speeds: fast to the slow zone, slow to one slow zone past the planned touch
+  // (the whole range slow without a plan), then the force ramp and a stall. A revolute
+  // finger's travel is its joint travel times the lever arm.
+  double close_time = cp.max_close_time;
+  for (int f = 0; f < fingers; ++f) {
+    double lower = 0, upper = 0;
+    FingerJointRange(g, f, &lower, &upper);
+    const double range = (upper - lower) / drives[f].speed_scale;  // m of pad travel
+    const int ji = FingerJointIndex(g, f);
+    const double to_touch = has_touch ? std::abs(grasp.q_grasp[ji] - q_open[ji]) / drives[f].speed_scale : 0.0;
+    const double fast = std::max(0.0, to_touch - cp.slow_zone);
+    const double slow = has_touch ? std::min(range - fast, to_touch - fast + cp.slow_zone) : range;
+    const double needed =
+        fast / cp.fast_close_speed + std::max(0.0, slow) / cp.slow_close_speed + cp.force_ramp_time + cp.stall_time;
+    if (std::isfinite(needed)) close_time = std::max(close_time, needed);
+  }
+  const int close_steps = static_cast<int>(std::ceil(close_time / dt));
   const int stall_steps = std::max(1, static_cast<int>(std::ceil(cp.stall_time / dt)));
   int at_full_force = 0, squeeze_from = -1;
   // Finger joint values of the last stall_steps + 1 steps at full force (a ring). "Stalled" is a
@@ -384,7 +459,7 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
         const int ji = FingerJointIndex(g, f);
         const double sign = g.profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
         const double remaining = sign * (grasp.q_grasp[ji] - w.FingerJointValue(f));
-        if (remaining > cp.slow_zone) speed = cp.fast_close_speed;
+        if (remaining > cp.slow_zone * drives[f].speed_scale) speed = cp.fast_close_speed;
       }
       w.SetFingerSpeed(f, speed);
     }
@@ -422,7 +497,9 @@ ProtocolResult RunClose(const SimContext& ctx, const GraspCandidate& grasp, Sett
       for (int f = 0; f < fingers; ++f) q_now[f] = w.FingerJointValue(f);
       if (at_full_force > stall_steps) {
         const Eigen::VectorXd& q_then = q_ring[(at_full_force - stall_steps) % q_ring.size()];
-        stalled = ((q_now - q_then).cwiseAbs().array() < cp.stall_speed * stall_steps * dt).all();
+        stalled = true;
+        for (int f = 0; f < fingers; ++f)
+          stalled = stalled && std::abs(q_now[f] - q_then[f]) < cp.stall_speed * stall_steps * dt * drives[f].speed_scale;
       }
     }
     if (stalled) {
@@ -700,7 +777,7 @@ ProtocolResult RunWrench(const SimContext& ctx, const Settled& s, double* empiri
 
 Expected<double> TimeBareStepping(const SimContext& ctx, const GraspCandidate& grasp, int steps) {
   Settled settled;
-  ProtocolResult close = RunClose(ctx, grasp, &settled, nullptr);
+  ProtocolResult close = RunClose(ctx, grasp, FingerDrives(ctx, grasp), &settled, nullptr);
   if (close.outcome != Outcome::kHeld)
     return MakeError(ErrorCode::kSimulationFailed, std::string("grasp did not close: ") + OutcomeName(close.outcome));
   BulletWorld w(ctx);
@@ -756,8 +833,17 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
                 std::to_string(ctx.gripper->num_joints()) + " joints";
     return rec;
   }
+  // Revolute fingers are driven in their own units; what was used goes into the record.
+  const std::vector<FingerDrive> drives = FingerDrives(ctx, grasp);
+  for (size_t f = 0; f < drives.size(); ++f) {
+    if (!(drives[f].lever_arm > 0)) continue;
+    rec.sim_params["finger_drive"].push_back({{"joint", ctx.gripper->profile.fingers[f].joint},
+                                              {"lever_arm", drives[f].lever_arm},
+                                              {"torque", drives[f].effort},
+                                              {"angular_speed_per_pad_speed", drives[f].speed_scale}});
+  }
   Settled settled;
-  ProtocolResult close = RunClose(ctx, grasp, &settled, states);
+  ProtocolResult close = RunClose(ctx, grasp, drives, &settled, states);
   const bool ok = close.outcome == Outcome::kHeld;
   rec.protocols.push_back(close);
   for (const std::string& name : AllProtocols()) {

@@ -41,8 +41,20 @@ CollisionShape SingleHullShape(const TriangleMesh& mesh_O, double mesh_volume);
 // reused for every trial. Not thread-safe: use one per thread (building is cheap).
 class SimContext;
 
+// Gripper link hulls are simplified within this budget (docs/protocols.md "Gripper hulls"):
+// a non-pad link hull with more than `min_vertices` vertices is replaced by the hull of its
+// support points in K Fibonacci directions (K = 32, 64, 128, ... up to the vertex count), the
+// first whose Hausdorff distance to the exact hull (max support-function gap over 2000
+// directions) is at most max_deviation. Pads stay exact.
+struct GripperHullBudget {
+  bool simplify = true;
+  int min_vertices = 32;
+  double max_deviation = 1e-3;  // m
+};
+
 Expected<std::shared_ptr<SimContext>> MakeSimContext(std::shared_ptr<const GripperModel> gripper,
-                                                     const SimObject& object, const SimParams& params);
+                                                     const SimObject& object, const SimParams& params,
+                                                     const GripperHullBudget& hulls = {});
 
 // Derived numbers of a context (what the world is built from), for records and tests.
 struct SimContextInfo {
@@ -53,6 +65,9 @@ struct SimContextInfo {
   int object_pieces = 0;
   int object_hull_vertices = 0;  // total over pieces
   int gripper_links = 0;
+  int gripper_hull_vertices = 0;        // total over link hulls, as simulated
+  int gripper_hull_vertices_exact = 0;  // the same before simplification
+  double gripper_hull_deviation = 0;    // m, largest Hausdorff distance of a simplified hull
   int gripper_dofs = 0;
 };
 SimContextInfo GetSimContextInfo(const SimContext& context);

@@ -11,6 +11,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
@@ -33,6 +35,7 @@ constexpr double kOpeningTol = 1e-12;
 
 const std::string kSourceDir = GRASPCHECK_SOURCE_DIR;
 const std::string kCorpusHand = kSourceDir + "/../shared/corpus/grippers/franka_hand";
+const std::string kCorpusRobotiq = kSourceDir + "/../shared/corpus/grippers/robotiq_2f85";
 
 // A fresh temporary folder per test, removed at the end.
 class TempDir {
@@ -262,8 +265,10 @@ TEST(GripperKinematics, OpenAndClosedConfigurationsFollowCloseDirection) {
   // j1 closes upward (+1): open at its lower limit; j3 closes downward (-1): open at upper.
   EXPECT_EQ(open[j1], -1);
   EXPECT_EQ(closed[j1], 1);
-  EXPECT_EQ(open[j3], 1);
-  EXPECT_EQ(closed[j3], -1);
+  // j3 is a finger but also j1's mimic follower (q3 = -q1 + 0.1): it moves through j1, over the
+  // image of j1's range (the kinematics win over j3's own [-1, 1], docs/gripper_profile.md).
+  EXPECT_DOUBLE_EQ(open[j3], 1.1);
+  EXPECT_DOUBLE_EQ(closed[j3], -0.9);
   EXPECT_EQ(open[j2], 0);  // not a finger: 0 clamped into [0, 0.02]
 }
 
@@ -370,6 +375,7 @@ TEST(BundledGrippers, EveryBundledProfileLoads) {
     const std::string f = e.path().filename().string();
     if (f.size() < 13 || f.substr(f.size() - 13) != ".profile.json") continue;
     if (f == "franka_hand.profile.json" && !fs::exists(kCorpusHand)) continue;  // tested below
+    if (f == "robotiq_2f85.profile.json" && !fs::exists(kCorpusRobotiq)) continue;  // tested below
     auto model = LoadGripper(e.path().string());
     EXPECT_TRUE(model.ok()) << f << ": " << model.error().ToString();
     ++loaded;
@@ -564,6 +570,64 @@ TEST(FrankaHand, LoadsWithFallbackInertiaAndFingerLimits) {
   const double open = Opening(*model, OpenConfiguration(*model));
   const double closed = Opening(*model, ClosedConfiguration(*model));
   EXPECT_NEAR(open - closed, 0.08, 1e-12);
+}
+
+// ---------------------------------------------------------------------------------------
+// The real Robotiq 2F-85 (revolute fingers, mimic chains, four-bar linkages) as it ships.
+
+TEST(Robotiq2f85, MimicLimitsWarnedUnitsTrustedLinkagesFound) {
+  if (!fs::exists(kCorpusRobotiq)) GTEST_SKIP() << "corpus absent: " << kCorpusRobotiq << " (see /work/shared/corpus/README.md)";
+  auto model = LoadGripper("robotiq_2f85");
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  // The inner-finger joints' [0, 0.8757] cannot hold -1 x [0, 0.8]: warned by name, limits ignored.
+  std::set<std::string> warned;
+  for (const auto& w : model->warnings) {
+    EXPECT_EQ(w.find("millimetres"), std::string::npos) << "the URDF scales its meshes: " << w;
+    for (const char* j : {"left_inner_finger_joint", "right_inner_finger_joint", "left_inner_knuckle_joint"})
+      if (w.find(std::string("joint '") + j + "' mimics") != std::string::npos) warned.insert(j);
+  }
+  EXPECT_EQ(warned, (std::set<std::string>{"left_inner_finger_joint", "right_inner_finger_joint"}));
+  for (const auto& j : model->joints)
+    EXPECT_EQ(j.limits_ignored, j.name == "left_inner_finger_joint" || j.name == "right_inner_finger_joint") << j.name;
+  // The follower finger moves through finger_joint: every joint of its chain follows.
+  const int drv = model->FindJoint("finger_joint");
+  const int rok = model->FindJoint("right_outer_knuckle_joint");
+  const int rif = model->FindJoint("right_inner_finger_joint");
+  const int rik = model->FindJoint("right_inner_knuckle_joint");
+  const int lif = model->FindJoint("left_inner_finger_joint");
+  GripperConfiguration q = OpenConfiguration(*model);
+  ApplyMimic(*model, &q);
+  SetFingerJoint(*model, 1, 0.229, &q);
+  EXPECT_DOUBLE_EQ(q[rok], 0.229);
+  EXPECT_DOUBLE_EQ(q[rif], -0.229);
+  EXPECT_DOUBLE_EQ(q[rik], 0.229);
+  EXPECT_DOUBLE_EQ(q[drv], 0.0);  // the other finger keeps its own value
+  EXPECT_DOUBLE_EQ(q[lif], 0.0);
+  // Closing keeps each pad parallel to its open orientation (the four-bar of the real gripper).
+  const int lpad = model->FindLink("left_inner_finger_pad"), rpad = model->FindLink("right_inner_finger_pad");
+  const auto open = ComputeLinkPoses(*model, OpenConfiguration(*model));
+  for (double v : {0.2, 0.5, 0.8}) {
+    GripperConfiguration qc = OpenConfiguration(*model);
+    ApplyMimic(*model, &qc);
+    SetFingerJoint(*model, 0, v, &qc);
+    SetFingerJoint(*model, 1, v, &qc);
+    const auto X = ComputeLinkPoses(*model, qc);
+    constexpr double kParallelTol = 1e-12;  // rad: +v and -v about the same axis cancel exactly
+    for (int pad : {lpad, rpad})
+      EXPECT_LT(Eigen::AngleAxisd(open[pad].linear().transpose() * X[pad].linear()).angle(), kParallelTol) << v;
+    // The pads close toward each other along the closing axis y.
+    EXPECT_LT(X[rpad].translation().y() - X[lpad].translation().y(), open[rpad].translation().y() - open[lpad].translation().y());
+  }
+  // One four-bar per finger: inner knuckle pinned to the inner finger.
+  const auto loops = FindLinkageClosures(*model);
+  ASSERT_EQ(loops.size(), 2u);
+  std::set<std::string> pairs;
+  for (const auto& c : loops) {
+    std::printf("loop %s - %s residual %.2e m\n", model->links[c.link_a].name.c_str(), model->links[c.link_b].name.c_str(), c.residual);
+    pairs.insert(model->links[c.link_a].name + "-" + model->links[c.link_b].name);
+    EXPECT_LT(c.residual, kLinkageTolerance);
+  }
+  EXPECT_EQ(pairs, (std::set<std::string>{"left_inner_knuckle-left_inner_finger", "right_inner_knuckle-right_inner_finger"}));
 }
 
 // ---------------------------------------------------------------------------------------

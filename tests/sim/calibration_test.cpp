@@ -3,7 +3,11 @@
 
 #include <cstdio>
 
+#include <filesystem>
+
 #include "planner/acd.h"
+#include "planner/contacts.h"
+#include "planner/primitives.h"
 #include "planner/collision_shape.h"
 #include "planner/plan.h"
 #include "planner/plan_loop.h"
@@ -35,6 +39,93 @@ TEST_P(SlipThreshold, MatchesTwoMuF) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mu, SlipThreshold, ::testing::Values(0.3, 0.5, 1.0));
+
+TEST(Calibration, RevoluteDriveRecordsTorqueFromTheLeverArm) {
+  const RevoluteJawGeometry jaw;
+  const double F = 10.0, lever = jaw.pad_z0 + 0.5 * jaw.pad_length;
+  SimParams p;
+  p.material.grip_force = F;
+  auto ctx = MakeSimContext(MakeRevoluteCalibrationJaw(F, 0.5), MakeBoxObject(Eigen::Vector3d(0.04, 0.05, 0.04)), p);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().ToString();
+  TrialRecord rec = RunTrial(**ctx, RevolutePinchAt(Eigen::Vector3d::Zero()), {"close"});
+  ASSERT_TRUE(rec.sim_params.contains("finger_drive"));
+  ASSERT_EQ(rec.sim_params["finger_drive"].size(), 2u);
+  constexpr double kLeverTol = 1e-6;  // m: central difference of an exact rotation
+  for (const auto& d : rec.sim_params["finger_drive"]) {
+    EXPECT_NEAR(d["lever_arm"].get<double>(), lever, kLeverTol);
+    EXPECT_NEAR(d["torque"].get<double>(), F * lever, F * kLeverTol);
+  }
+  EXPECT_EQ(rec.protocols[0].outcome, Outcome::kHeld) << rec.protocols[0].detail;
+}
+
+// The corpus Robotiq 2F-85 closing on a box between its pads: both fingertips stay parallel
+// (the four-bar and the mimic chain, not the shipped inner-finger limits, decide) and each pad
+// touches.
+TEST(Calibration, RobotiqFingertipsCloseParallelWithAContactOnEachPad) {
+  const std::string corpus = std::string(GRASPCHECK_SOURCE_DIR) + "/../shared/corpus/grippers/robotiq_2f85";
+  if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "corpus absent: " << corpus << " (see /work/shared/corpus/README.md)";
+  auto model = LoadGripper("robotiq_2f85");
+  ASSERT_TRUE(model.ok()) << model.error().ToString();
+  auto gripper = std::make_shared<GripperModel>(std::move(*model));
+  const Eigen::Vector3d size(0.04, 0.05, 0.04);
+  SimObject box = MakeBoxObject(size);
+  // Palm placed so that the open pads' centres straddle the box centre.
+  GraspCandidate grasp;
+  grasp.q_open = OpenConfiguration(*gripper);
+  ApplyMimic(*gripper, &grasp.q_open);
+  const auto X_GL = ComputeLinkPoses(*gripper, grasp.q_open);
+  const int lpad = gripper->FindLink("left_inner_finger_pad"), rpad = gripper->FindLink("right_inner_finger_pad");
+  const Eigen::Vector3d mid_G = 0.5 * (X_GL[lpad].translation() + X_GL[rpad].translation());
+  grasp.X_OG.setIdentity();
+  grasp.X_OG.translation() = -mid_G;
+  const GripperCollision gc = BuildGripperCollision(*gripper);
+  const ClosureResult closure = CloseFingers(*gripper, gc, BuildBvh(MakeBoxMesh(size)), grasp.X_OG, grasp.q_open);
+  ASSERT_TRUE(closure.all_touched) << closure.reason;
+  grasp.q_grasp = closure.q_grasp;
+  grasp.contacts = closure.point_contacts;
+  SimParams p;
+  p.record_states = true;
+  auto ctx = MakeSimContext(gripper, box, p);
+  ASSERT_TRUE(ctx.ok()) << ctx.error().ToString();
+  std::vector<SimState> states;
+  TrialRecord rec = RunTrial(**ctx, grasp, {"close", "gravity6"}, &states);
+  ASSERT_FALSE(rec.protocols.empty());
+  EXPECT_EQ(rec.protocols[0].outcome, Outcome::kHeld) << rec.protocols[0].detail;
+  ASSERT_FALSE(states.empty());
+  const SimState& closed = states.front();  // the end of close
+  ASSERT_EQ(closed.X_WL.size(), gripper->links.size());
+  const Eigen::Isometry3d X_GW = closed.X_WG.inverse();
+  constexpr double kParallelTol = 0.02;  // rad (~1 deg): what the pinned four-bar keeps under 70 N
+  for (int pad : {lpad, rpad}) {
+    const Eigen::Matrix3d R_open = X_GL[pad].linear(), R_now = (X_GW * closed.X_WL[pad]).linear();
+    const double tilt = Eigen::AngleAxisd(R_open.transpose() * R_now).angle();
+    std::printf("%s tilt after close: %.4f rad\n", gripper->links[pad].name.c_str(), tilt);
+    EXPECT_LT(tilt, kParallelTol) << gripper->links[pad].name;
+  }
+  // The fingers really closed: the driver turned well past zero, and onto the box's faces.
+  const int drv = gripper->FindJoint("finger_joint");
+  EXPECT_GT(closed.q[drv], 0.1);
+  std::printf("finger_joint %.4f rad after close (planned %.4f); close %s, gravity6 %s\n", closed.q[drv],
+              grasp.q_grasp[drv], OutcomeName(rec.protocols[0].outcome), rec.protocols.size() > 1 ? OutcomeName(rec.protocols[1].outcome) : "-");
+  // A contact on each pad: its collision box ends at the box's side face (within the contact
+  // distance, not deeper than the allowed penetration) and overlaps the face in x and z.
+  const Eigen::Isometry3d X_OW = closed.X_WO.inverse();
+  for (int pad : {lpad, rpad}) {
+    double gap = 1e300;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const LinkGeometry& geo : gripper->links[pad].collisions)
+      for (const auto& v : geo.mesh_Geo.vertices) {
+        const Eigen::Vector3d p_O = X_OW * (closed.X_WL[pad] * (geo.X_LGeo * v));
+        gap = std::min(gap, std::abs(p_O.y()) - 0.5 * size.y());
+        lo = lo.cwiseMin(p_O);
+        hi = hi.cwiseMax(p_O);
+      }
+    std::printf("%s gap to the box face %.5f m\n", gripper->links[pad].name.c_str(), gap);
+    EXPECT_LT(gap, p.outcome.contact_distance) << gripper->links[pad].name;
+    EXPECT_GT(gap, -p.outcome.max_penetration) << gripper->links[pad].name;
+    EXPECT_TRUE(lo.x() < 0.5 * size.x() && hi.x() > -0.5 * size.x() && lo.z() < 0.5 * size.z() && hi.z() > -0.5 * size.z());
+  }
+}
 
 TEST(Calibration, FrictionlessSphereDrops) {
   ProtocolCheck c = CheckFrictionlessSphereDrops(SimParams{});
