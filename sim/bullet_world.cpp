@@ -554,11 +554,14 @@ Status BulletWorld::Step() {
   object_->setGravity(ToBt(gravity_));
   object_->applyCentralForce(ToBt(wrench_f_));
   object_->applyTorque(ToBt(wrench_tau_));
+  bool squeezing = false;
   for (size_t f = 0; f < squeeze_.size(); ++f) {
     if (squeeze_[f] <= 0) continue;
     const double sign = ctx_.gripper->profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
     hand_->addJointTorque(finger_mb_[f], sign * squeeze_[f] * drives_[f].effort);
+    squeezing = true;
   }
+  hand_->setMaxCoordinateVelocity(ctx_.params.world.max_link_speed + (squeezing ? SqueezeVelocityIncrement() : 0.0));
   std::chrono::steady_clock::time_point t0;
   if (ctx_.time_stepping) t0 = std::chrono::steady_clock::now();
   const int steps = world_->stepSimulation(dt, 1, dt);
@@ -571,6 +574,30 @@ Status BulletWorld::Step() {
                      "Bullet advanced " + std::to_string(steps) + " steps instead of exactly one");
   time_ += dt;
   return Ok{};
+}
+
+// Bullet clamps every coordinate velocity of the hand at its max coordinate velocity, and it does
+// so also to the unconstrained prediction v + dt M^-1 tau, before the contacts act. A squeezing
+// finger's prediction is effort * dt / (its effective inertia): on a light revolute finger that
+// is 10^3 rad/s (the revolute calibration jaw: 0.45 N m on ~5e-6 kg m^2), so a cap of 100 rad/s
+// cut it, the contacts stopped only what was left, and the pad pressed with 26 % of F. The cap
+// guards against runaway motion, not against the squeeze, so each step it is raised by the
+// squeeze torques' own velocity increment (the articulated-body response to them alone).
+double BulletWorld::SqueezeVelocityIncrement() {
+  const int dofs = 6 + hand_->getNumDofs();
+  // Articulated-body inertias at this configuration (dt = 0: no velocity changes).
+  hand_->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, scratch_r_, scratch_v_, scratch_m_, false, false, false);
+  squeeze_tau_.assign(dofs, 0);
+  squeeze_acc_.assign(dofs, 0);
+  for (size_t f = 0; f < squeeze_.size(); ++f) {
+    if (squeeze_[f] <= 0) continue;
+    const double sign = ctx_.gripper->profile.fingers[f].close_sign >= 0 ? 1.0 : -1.0;
+    squeeze_tau_[6 + hand_->getLink(finger_mb_[f]).m_dofOffset] += sign * squeeze_[f] * drives_[f].effort;
+  }
+  hand_->calcAccelerationDeltasMultiDof(squeeze_tau_.data(), squeeze_acc_.data(), scratch_r_, scratch_v_);
+  double largest = 0;
+  for (double a : squeeze_acc_) largest = std::max(largest, std::abs(a));
+  return largest * ctx_.params.world.time_step;
 }
 
 void BulletWorld::DetectCollisions() {

@@ -205,6 +205,12 @@ class BulletWorld {
   std::vector<double> squeeze_;                         // [fingers] level, 0 = velocity mode
   StartExemptions exemptions_;   // reached by the hull algorithm through the object's user pointer
   std::vector<FingerDrive> drives_;                     // [fingers]
+  // The squeeze torques' velocity increment in one step (largest coordinate), for the cap.
+  double SqueezeVelocityIncrement();
+  btAlignedObjectArray<btScalar> scratch_r_;
+  btAlignedObjectArray<btVector3> scratch_v_;
+  btAlignedObjectArray<btMatrix3x3> scratch_m_;
+  std::vector<btScalar> squeeze_tau_, squeeze_acc_;     // [6 + dofs]
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d wrench_f_ = Eigen::Vector3d::Zero(), wrench_tau_ = Eigen::Vector3d::Zero();
   double time_ = 0;

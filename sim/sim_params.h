@@ -45,7 +45,7 @@ struct WorldParams {
   double palm_mass = 1000.0;         // kg, the floating hand's base: an arm-held, stiff hand
   double min_link_mass = 0.05;       // kg, finger links lighter than this are raised to it
   double gear_erp = 0.2;             // mimic (gear) constraint position correction
-  double max_link_speed = 100.0;     // m/s or rad/s, Bullet's joint-coordinate velocity cap
+  double max_link_speed = 100.0;     // m/s or rad/s, Bullet's joint-coordinate velocity cap (plus, each step, the squeeze's own increment: BulletWorld::Step)
   nlohmann::json ToJson() const;
 };
 

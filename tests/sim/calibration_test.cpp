@@ -40,6 +40,24 @@ TEST_P(SlipThreshold, MatchesTwoMuF) {
 
 INSTANTIATE_TEST_SUITE_P(Mu, SlipThreshold, ::testing::Values(0.3, 0.5, 1.0));
 
+// Issue 14: a revolute pinch of the box holds iff 2 mu F >= m g within +-10 %, F the pad force
+// (the joint torque is F times the pad's lever arm).
+class RevoluteSlipThreshold : public ::testing::TestWithParam<double> {};
+
+TEST_P(RevoluteSlipThreshold, MatchesTwoMuPadForce) {
+  const double mu = GetParam();
+  const double F = 10.0;  // N per pad
+  SlipThresholdResult r = CalibrateRevoluteSlipThreshold(mu, F, SimParams{});
+  std::printf("revolute mu %.1f F %.0f N: predicted %.4f kg, sim %.4f kg [%.4f, %.4f], error %+.1f %%\n", mu, F,
+              r.predicted_mass, r.sim_mass, r.bracket_low, r.bracket_high, 100 * r.relative_error);
+  EXPECT_LT(std::abs(r.relative_error), kSlipThresholdTolerance)
+      << "mu " << mu << ": sim threshold " << r.sim_mass << " kg, predicted " << r.predicted_mass << " kg";
+  EXPECT_GT(r.bracket_high, r.predicted_mass * (1 - kSlipThresholdTolerance));
+  EXPECT_LT(r.bracket_low, r.predicted_mass * (1 + kSlipThresholdTolerance));
+}
+
+INSTANTIATE_TEST_SUITE_P(Mu, RevoluteSlipThreshold, ::testing::Values(0.3, 0.5, 1.0));
+
 TEST(Calibration, RevoluteDriveRecordsTorqueFromTheLeverArm) {
   const RevoluteJawGeometry jaw;
   const double F = 10.0, lever = jaw.pad_z0 + 0.5 * jaw.pad_length;
