@@ -226,11 +226,13 @@ TEST(Simulate, ExactPenetrationDepthOfACubeInTheCupWall) {
 }
 
 // Issue 13: close judges the grasp, not the approach. Fingers that never meet the stall rule
-// (stall_time longer than max_close_time) on a good pinch: the strict rule calls it slipped and
-// runs nothing else; the settled rule settles the grasp, finds it at rest and runs gravity6.
+// (a stall speed of 0: no finger is ever slower than that) on a good pinch: the strict rule
+// calls it slipped and runs nothing else; the settled rule settles the grasp, finds it at rest
+// and runs gravity6. (A stall_time longer than max_close_time no longer does it: the close time
+// limit grows to fit the planned closing, its force ramp and one stall_time, issue 14.)
 TEST(Simulate, SettledRuleJudgesTheGraspAtTheEndOfSettling) {
   SimParams p;
-  p.close.stall_time = 2.0;
+  p.close.stall_speed = 0.0;
   auto settled = BoxContext(20.0, 0.5, p);
   p.close.rule = "strict";
   auto strict = BoxContext(20.0, 0.5, p);
