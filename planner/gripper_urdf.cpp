@@ -102,6 +102,9 @@ struct ProfileFile {
   GripperProfile profile;
   std::string urdf_uri;
   double fallback_density = kDefaultFallbackDensity;
+  // Independent finger joints closed synchronously, as the gripper's controller does (the
+  // WSG-50's two jaws): applied at load by CoupleFingers (docs/gripper_profile.md).
+  bool coupled_fingers = false;
 };
 
 Error ProfileError(const std::string& path, const std::string& what) {
@@ -134,7 +137,8 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
   if (!j.is_object()) return ProfileError(path, "the top level must be a JSON object");
   static const std::set<std::string> kKnown = {
       "name", "urdf", "package_paths", "palm_link", "fingers", "approach_axis", "closing_axis",
-      "max_grip_force", "friction", "pregrasp_distance", "max_opening", "fallback_density", "comment"};
+      "max_grip_force", "friction", "pregrasp_distance", "max_opening", "fallback_density", "coupled_fingers",
+      "comment"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (!kKnown.count(it.key())) return ProfileError(path, "unknown key '" + it.key() + "'");
   }
@@ -175,6 +179,10 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
                            get_number("max_opening", &p.max_opening, 0, false),
                            get_number("fallback_density", &out.fallback_density, 0, false)}) {
     if (!st.ok()) return st.error();
+  }
+  if (j.contains("coupled_fingers")) {
+    if (!j["coupled_fingers"].is_boolean()) return ProfileError(path, "'coupled_fingers' must be true or false");
+    out.coupled_fingers = j["coupled_fingers"].get<bool>();
   }
   if (j.contains("package_paths")) {
     if (!j["package_paths"].is_array()) return ProfileError(path, "'package_paths' must be an array of strings");
@@ -356,6 +364,48 @@ std::string Fmt(const char* fmt, double a, double b = 0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, fmt, a, b);
   return buf;
+}
+
+// The profile's `coupled_fingers`: the driver of every finger that does not already follow the first
+// finger's driver becomes a mimic follower of it, q_k = M q_0 + O, with M and O chosen so that
+// the two fingers' open ends coincide and so do their closed ends (the ranges FingerJointRange
+// gives, expressed as driver values). The finger joints' own chains then compose through it.
+Status CoupleFingers(GripperModel* model, const std::string& path) {
+  const std::vector<FingerSpec>& fingers = model->profile.fingers;
+  if (fingers.size() < 2) return ProfileError(path, "'coupled_fingers' needs at least two fingers");
+  // A finger's open and closed ends as values of its driver.
+  auto driver_ends = [&](int f, int* driver, double* open, double* closed) {
+    const MimicDriver d = DriverOf(*model, fingers[f].joint_index);
+    double lower = 0, upper = 0;
+    FingerJointRange(*model, f, &lower, &upper);
+    const double open_q = fingers[f].close_sign > 0 ? lower : upper, closed_q = fingers[f].close_sign > 0 ? upper : lower;
+    *driver = d.joint;
+    *open = (open_q - d.offset) / d.multiplier;
+    *closed = (closed_q - d.offset) / d.multiplier;
+  };
+  int d0 = -1;
+  double open0 = 0, closed0 = 0;
+  driver_ends(0, &d0, &open0, &closed0);
+  constexpr double kMinRange = 1e-9;  // m or rad: a finger that cannot move cannot be coupled
+  auto has_range = [&](double open, double closed) {
+    return std::isfinite(open) && std::isfinite(closed) && std::fabs(closed - open) > kMinRange;
+  };
+  if (!has_range(open0, closed0))
+    return ProfileError(path, "'coupled_fingers': finger 0 ('" + fingers[0].joint + "') has no range to close over");
+  for (size_t f = 1; f < fingers.size(); ++f) {
+    int dk = -1;
+    double openk = 0, closedk = 0;
+    driver_ends(static_cast<int>(f), &dk, &openk, &closedk);
+    if (dk == d0) continue;  // already moves with finger 0 (a URDF mimic)
+    if (!has_range(openk, closedk))
+      return ProfileError(path, "'coupled_fingers': finger " + std::to_string(f) + " ('" + fingers[f].joint +
+                                    "') has no range to close over");
+    GripperJoint& jk = model->joints[dk];
+    jk.mimic_of = d0;
+    jk.mimic_multiplier = (closedk - openk) / (closed0 - open0);
+    jk.mimic_offset = openk - jk.mimic_multiplier * open0;
+  }
+  return Ok{};
 }
 
 }  // namespace
@@ -592,6 +642,9 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
         return ProfileError(profile_path, "pad link '" + pad + "' has no collision geometry to touch with");
       f.pad_link_indices.push_back(idx);
     }
+  }
+  if (parsed->coupled_fingers) {
+    if (auto st = CoupleFingers(&model, profile_path); !st.ok()) return st.error();
   }
   // Mimic followers whose target, over the driver's range, leaves their own limits (the
   // Robotiq's inner fingers: limits [0, 0.8757], multiplier -1). The kinematics win: planner
