@@ -284,51 +284,54 @@ void ThreeContact(std::map<std::string, std::string>* files) {
   (*files)["grippers/three_contact.profile.json"] = ProfileText(p);
 }
 
-// The real Franka hand: only a profile; the URDF and meshes stay in the shared corpus. Its
-// package franka_description is found through GRASPCHECK_PACKAGE_PATH, then ROS_PACKAGE_PATH
-// (package.xml), then package_paths: the corpus next to the repository (planner/package_path.h).
-void FrankaHand(std::map<std::string, std::string>* files) {
+// A real hand from the shared corpus: only a profile; the URDF and meshes stay in the corpus,
+// found through GRASPCHECK_PACKAGE_PATH, then ROS_PACKAGE_PATH (package.xml), then package_paths:
+// the corpus next to the repository (planner/package_path.h). 70 N per finger, mu 0.5.
+Json CorpusHandProfile(const std::string& name, const std::string& comment, const std::string& urdf,
+                       const std::string& corpus_dir, const std::string& palm, const Json& fingers, double max_opening) {
   Json p;
-  p["name"] = "franka_hand";
-  p["comment"] =
-      "Franka Emika hand from ../shared/corpus/grippers/franka_hand (franka_ros 0.6.0, not copied). "
-      "Its URDF has no <inertial>: links get the documented fallback inertia.";
-  p["urdf"] = "package://franka_description/robots/hand.urdf";
-  p["package_paths"] = {"../../../shared/corpus/grippers/franka_hand"};
-  p["palm_link"] = "panda_hand";
-  p["fingers"] = Json::array({Finger("panda_finger_joint1", -1, {"panda_leftfinger"}),
-                              Finger("panda_finger_joint2", -1, {"panda_rightfinger"})});
+  p["name"] = name;
+  p["comment"] = comment;
+  p["urdf"] = urdf;
+  p["package_paths"] = {"../../../shared/corpus/grippers/" + corpus_dir};
+  p["palm_link"] = palm;
+  p["fingers"] = fingers;
   p["approach_axis"] = {0, 0, 1};
   p["closing_axis"] = {0, 1, 0};
   p["max_grip_force"] = 70;
   p["friction"] = 0.5;
   p["pregrasp_distance"] = 0.05;
-  p["max_opening"] = 0.08;
+  p["max_opening"] = max_opening;
   p["fallback_density"] = 1000;
+  return p;
+}
+
+// The real Franka hand (franka_description).
+void FrankaHand(std::map<std::string, std::string>* files) {
+  const Json p = CorpusHandProfile(
+      "franka_hand",
+      "Franka Emika hand from ../shared/corpus/grippers/franka_hand (franka_ros 0.6.0, not copied). "
+      "Its URDF has no <inertial>: links get the documented fallback inertia.",
+      "package://franka_description/robots/hand.urdf", "franka_hand", "panda_hand",
+      Json::array({Finger("panda_finger_joint1", -1, {"panda_leftfinger"}),
+                   Finger("panda_finger_joint2", -1, {"panda_rightfinger"})}),
+      0.08);
   (*files)["grippers/franka_hand.profile.json"] = ProfileText(p);
 }
 
 // The real Robotiq 2F-85: revolute fingers, five mimic followers of finger_joint and a
 // four-bar per finger (inner knuckle to inner finger), as ros-industrial ships it.
 void Robotiq2f85(std::map<std::string, std::string>* files) {
-  Json p;
-  p["name"] = "robotiq_2f85";
-  p["comment"] =
+  const Json p = CorpusHandProfile(
+      "robotiq_2f85",
       "Robotiq 2F-85 from ../shared/corpus/grippers/robotiq_2f85 (ros-industrial-attic/robotiq, not copied). "
       "finger_joint drives; right_outer_knuckle_joint is its mimic follower, moved through it. No <inertial>: "
-      "links get the documented fallback inertia.";
-  p["urdf"] = "package://robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model.urdf";
-  p["package_paths"] = {"../../../shared/corpus/grippers/robotiq_2f85"};
-  p["palm_link"] = "robotiq_arg2f_base_link";
-  p["fingers"] = Json::array({Finger("finger_joint", 1, {"left_inner_finger_pad"}),
-                              Finger("right_outer_knuckle_joint", 1, {"right_inner_finger_pad"})});
-  p["approach_axis"] = {0, 0, 1};
-  p["closing_axis"] = {0, 1, 0};
-  p["max_grip_force"] = 70;
-  p["friction"] = 0.5;
-  p["pregrasp_distance"] = 0.05;
-  p["max_opening"] = 0.085;
-  p["fallback_density"] = 1000;
+      "links get the documented fallback inertia.",
+      "package://robotiq_2f_85_gripper_visualization/urdf/robotiq_arg2f_85_model.urdf", "robotiq_2f85",
+      "robotiq_arg2f_base_link",
+      Json::array({Finger("finger_joint", 1, {"left_inner_finger_pad"}),
+                   Finger("right_outer_knuckle_joint", 1, {"right_inner_finger_pad"})}),
+      0.085);
   (*files)["grippers/robotiq_2f85.profile.json"] = ProfileText(p);
 }
 

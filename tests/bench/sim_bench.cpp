@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <thread>
 #include <string>
@@ -304,6 +305,177 @@ void BM_ValidateScaling(benchmark::State& state) {
               n / wall[1], wall[0] / wall[1]);
 }
 BENCHMARK(BM_ValidateScaling)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// ---------------------------------------------------------------------------------------------
+// Real grippers (issue 14 item 6): the bundled parallel jaw, the corpus Franka hand and the
+// corpus Robotiq 2F-85 on corpus YCB scans, with the gripper link hulls simplified within their
+// budget (GripperHullBudget, pads exact) and, for reference, exact.
+
+const std::string kCorpus = std::string(GRASPCHECK_SOURCE_DIR) + "/../shared/corpus";
+
+// The job validate builds (decomposition shape, exact mesh for the start) for the first
+// `max_grasps` candidates of a plan that passed the geometric filters, in ranked order.
+struct GripperJob {
+  ValidationJob job;
+  double plan_cpu = 0;  // s, thread CPU of the plan
+  std::string error;
+};
+
+GripperJob PlanJob(const std::string& object_path, const std::string& gripper, int candidates, int max_grasps) {
+  GripperJob out;
+  Scene scene = SceneFromMesh(object_path);
+  scene.gripper = gripper;
+  auto problem = MakePlanningProblem(scene, LoadOptions{});
+  if (!problem) {
+    out.error = problem.error().ToString();
+    return out;
+  }
+  PlanParams pp;
+  pp.candidates = candidates;
+  const double t0 = ThreadCpu();
+  auto plan = PlanWithDecomposition(*problem, pp, PlanLoopParams{});
+  out.plan_cpu = ThreadCpu() - t0;
+  if (!plan) {
+    out.error = plan.error().ToString();
+    return out;
+  }
+  std::vector<GraspCandidate> grasps;
+  for (const auto& c : plan->ranked)
+    if (c.filters.geometric_ok() && static_cast<int>(grasps.size()) < max_grasps) grasps.push_back(c);
+  auto job = MakeValidationJob(scene, grasps, "acd", SimParams{}, nullptr);
+  if (!job) {
+    out.error = job.error().ToString();
+    return out;
+  }
+  out.job = std::move(*job);
+  return out;
+}
+
+// Each grasp once with `hulls`: records in grasp order and the thread CPU they took.
+std::vector<TrialRecord> RunJob(const ValidationJob& job, const GripperHullBudget& hulls, double* cpu,
+                                SimContextInfo* info) {
+  std::vector<TrialRecord> records;
+  auto ctx = MakeSimContext(job.gripper, job.object, job.params, hulls);
+  if (!ctx) return records;
+  if (info) *info = GetSimContextInfo(**ctx);
+  const double t0 = ThreadCpu();
+  for (const GraspCandidate& g : job.grasps) records.push_back(RunTrial(**ctx, g, StandardProtocols()));
+  *cpu = ThreadCpu() - t0;
+  return records;
+}
+
+// Verdict slots (every protocol of every trial) equal between two runs of the same grasps.
+void CountAgreement(const std::vector<TrialRecord>& a, const std::vector<TrialRecord>& b, long* same, long* slots) {
+  for (size_t t = 0; t < a.size() && t < b.size(); ++t)
+    for (size_t k = 0; k < a[t].protocols.size() && k < b[t].protocols.size(); ++k) {
+      ++*slots;
+      *same += a[t].protocols[k].outcome == b[t].protocols[k].outcome;
+    }
+}
+
+// Trials/s (close + gravity6 + shake, one core's thread CPU) for the three grippers on the YCB
+// mug, side by side, with simplified and with exact link hulls; 16 planned grasps each.
+void BM_GrippersOnYcbMug(benchmark::State& state) {
+  const std::string mug = kCorpus + "/objects/ycb_025_mug/nontextured.ply";
+  if (!std::filesystem::exists(mug)) {
+    state.SkipWithError(("corpus absent: " + mug).c_str());
+    return;
+  }
+  struct Row {
+    std::string gripper;
+    int grasps = 0;
+    double rate = 0, rate_exact = 0, plan_cpu = 0;
+    long held = 0, same = 0, slots = 0, steps = 0;
+    SimContextInfo info, info_exact;
+  };
+  std::vector<Row> rows;
+  for (auto _ : state) {
+    rows.clear();
+    for (const char* gripper : {"parallel_jaw", "franka_hand", "robotiq_2f85"}) {
+      GripperJob j = PlanJob(mug, gripper, 200, 16);
+      if (!j.error.empty() || j.job.grasps.empty()) {
+        state.SkipWithError((std::string(gripper) + ": " + (j.error.empty() ? "no feasible grasp" : j.error)).c_str());
+        return;
+      }
+      Row r;
+      r.gripper = gripper;
+      r.grasps = static_cast<int>(j.job.grasps.size());
+      r.plan_cpu = j.plan_cpu;
+      double cpu = 0, cpu_exact = 0;
+      GripperHullBudget exact;
+      exact.simplify = false;
+      const auto recs = RunJob(j.job, GripperHullBudget{}, &cpu, &r.info);
+      const auto recs_exact = RunJob(j.job, exact, &cpu_exact, &r.info_exact);
+      r.rate = recs.size() / cpu;
+      r.rate_exact = recs_exact.size() / cpu_exact;
+      for (const auto& rec : recs) {
+        r.held += rec.held_all;
+        for (const auto& p : rec.protocols) r.steps += p.steps;
+      }
+      CountAgreement(recs, recs_exact, &r.same, &r.slots);
+      rows.push_back(r);
+    }
+  }
+  std::printf("YCB mug, close+gravity6+shake, trials/s of one core (thread CPU):\n");
+  std::printf("  %-14s %6s %12s %12s %11s %18s %10s %10s %9s\n", "gripper", "grasps", "simplified", "exact hulls",
+              "steps/trial", "hull vertices", "held all", "agreement", "plan CPU");
+  for (const Row& r : rows) {
+    char verts[40];
+    std::snprintf(verts, sizeof verts, "%d / %d", r.info.gripper_hull_vertices, r.info_exact.gripper_hull_vertices);
+    std::printf("  %-14s %6d %12.1f %12.1f %11.0f %18s %6ld/%-3d %9.1f%% %8.1f s\n", r.gripper.c_str(), r.grasps, r.rate,
+                r.rate_exact, double(r.steps) / std::max(1, r.grasps), verts, r.held, r.grasps, 100.0 * r.same / std::max(1L, r.slots), r.plan_cpu);
+    state.counters[r.gripper + "_trials_per_s"] = r.rate;
+    state.counters[r.gripper + "_trials_per_s_exact_hulls"] = r.rate_exact;
+  }
+}
+BENCHMARK(BM_GrippersOnYcbMug)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Verdicts with simplified link hulls against exact ones, the Franka hand and the Robotiq on the
+// YCB mug, mustard bottle and cracker box: up to 40 planned grasps each (>= 200 trials), every
+// verdict slot of close + gravity6 + shake compared.
+void BM_GripperHullAgreement(benchmark::State& state) {
+  const std::vector<std::string> objects = {kCorpus + "/objects/ycb_025_mug/nontextured.ply",
+                                            kCorpus + "/objects/ycb_006_mustard_bottle/textured.obj",
+                                            kCorpus + "/objects/ycb_003_cracker_box/nontextured.ply"};
+  for (const auto& o : objects)
+    if (!std::filesystem::exists(o)) {
+      state.SkipWithError(("corpus absent: " + o).c_str());
+      return;
+    }
+  long trials = 0, same = 0, slots = 0, trials_same = 0;
+  for (auto _ : state) {
+    for (const char* gripper : {"franka_hand", "robotiq_2f85"})
+      for (const auto& o : objects) {
+        GripperJob j = PlanJob(o, gripper, 200, 40);
+        if (!j.error.empty()) {
+          state.SkipWithError((std::string(gripper) + ": " + j.error).c_str());
+          return;
+        }
+        double cpu = 0, cpu_exact = 0;
+        GripperHullBudget exact;
+        exact.simplify = false;
+        const auto a = RunJob(j.job, GripperHullBudget{}, &cpu, nullptr);
+        const auto b = RunJob(j.job, exact, &cpu_exact, nullptr);
+        long s = 0, n = 0;
+        CountAgreement(a, b, &s, &n);
+        for (size_t t = 0; t < a.size() && t < b.size(); ++t) {
+          bool all = a[t].protocols.size() == b[t].protocols.size();
+          for (size_t k = 0; all && k < a[t].protocols.size(); ++k) all = a[t].protocols[k].outcome == b[t].protocols[k].outcome;
+          trials_same += all;
+        }
+        std::printf("  %-13s %-60s %3zu trials: %ld of %ld verdicts equal; %.1f trials/s simplified, %.1f exact\n",
+                    gripper, o.substr(kCorpus.size() + 1).c_str(), a.size(), s, n, a.size() / cpu, b.size() / cpu_exact);
+        trials += static_cast<long>(a.size());
+        same += s;
+        slots += n;
+      }
+  }
+  std::printf("simplified vs exact gripper hulls: %ld trials, %ld of %ld verdicts equal (%.1f %%), %ld trials identical\n",
+              trials, same, slots, 100.0 * same / std::max(1L, slots), trials_same);
+  state.counters["trials"] = trials;
+  state.counters["verdict_agreement_pct"] = 100.0 * same / std::max(1L, slots);
+}
+BENCHMARK(BM_GripperHullAgreement)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace graspcheck

@@ -24,18 +24,23 @@ constexpr double kSlipThresholdTolerance = 0.10;
 
 class SlipThreshold : public ::testing::TestWithParam<double> {};
 
+// The bisected threshold within tolerance of the prediction, and the bracket itself straddling
+// the prediction closely (both ends within tolerance).
+void ExpectThresholdMatches(const char* jaw, const SlipThresholdResult& r) {
+  std::printf("%s mu %.1f F %.0f N: predicted %.4f kg, sim %.4f kg [%.4f, %.4f], error %+.1f %%\n", jaw, r.mu,
+              r.grip_force, r.predicted_mass, r.sim_mass, r.bracket_low, r.bracket_high, 100 * r.relative_error);
+  EXPECT_LT(std::abs(r.relative_error), kSlipThresholdTolerance)
+      << jaw << " mu " << r.mu << ": sim threshold " << r.sim_mass << " kg, predicted " << r.predicted_mass << " kg";
+  EXPECT_GT(r.bracket_high, r.predicted_mass * (1 - kSlipThresholdTolerance));
+  EXPECT_LT(r.bracket_low, r.predicted_mass * (1 + kSlipThresholdTolerance));
+}
+
 TEST_P(SlipThreshold, MatchesTwoMuF) {
   const double mu = GetParam();
   const double F = 10.0;  // N per finger
   SlipThresholdResult r = CalibrateSlipThreshold(mu, F, SimParams{});
-  std::printf("mu %.1f F %.0f N: predicted %.4f kg, sim %.4f kg [%.4f, %.4f], error %+.1f %%\n", mu, F,
-              r.predicted_mass, r.sim_mass, r.bracket_low, r.bracket_high, 100 * r.relative_error);
   EXPECT_NEAR(r.predicted_mass, 2 * mu * F / 9.81, 1e-12);
-  EXPECT_LT(std::abs(r.relative_error), kSlipThresholdTolerance)
-      << "mu " << mu << ": sim threshold " << r.sim_mass << " kg, predicted " << r.predicted_mass << " kg";
-  // The bracket itself must straddle the prediction closely (both ends within tolerance).
-  EXPECT_GT(r.bracket_high, r.predicted_mass * (1 - kSlipThresholdTolerance));
-  EXPECT_LT(r.bracket_low, r.predicted_mass * (1 + kSlipThresholdTolerance));
+  ExpectThresholdMatches("prismatic", r);
 }
 
 INSTANTIATE_TEST_SUITE_P(Mu, SlipThreshold, ::testing::Values(0.3, 0.5, 1.0));
@@ -48,12 +53,8 @@ TEST_P(RevoluteSlipThreshold, MatchesTwoMuPadForce) {
   const double mu = GetParam();
   const double F = 10.0;  // N per pad
   SlipThresholdResult r = CalibrateRevoluteSlipThreshold(mu, F, SimParams{});
-  std::printf("revolute mu %.1f F %.0f N: predicted %.4f kg, sim %.4f kg [%.4f, %.4f], error %+.1f %%\n", mu, F,
-              r.predicted_mass, r.sim_mass, r.bracket_low, r.bracket_high, 100 * r.relative_error);
-  EXPECT_LT(std::abs(r.relative_error), kSlipThresholdTolerance)
-      << "mu " << mu << ": sim threshold " << r.sim_mass << " kg, predicted " << r.predicted_mass << " kg";
-  EXPECT_GT(r.bracket_high, r.predicted_mass * (1 - kSlipThresholdTolerance));
-  EXPECT_LT(r.bracket_low, r.predicted_mass * (1 + kSlipThresholdTolerance));
+  EXPECT_NEAR(r.predicted_mass, 2 * mu * F / 9.81, 1e-12);
+  ExpectThresholdMatches("revolute", r);
 }
 
 INSTANTIATE_TEST_SUITE_P(Mu, RevoluteSlipThreshold, ::testing::Values(0.3, 0.5, 1.0));
