@@ -21,6 +21,7 @@ const char* ErrorCodeName(ErrorCode code) {
     case ErrorCode::kRenderFailed: return "render_failed";
     case ErrorCode::kIoError: return "io_error";
     case ErrorCode::kInternal: return "internal";
+    case ErrorCode::kInvalidPreset: return "invalid_preset";
   }
   return "unknown";
 }

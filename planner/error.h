@@ -26,6 +26,7 @@ enum class ErrorCode {
   kRenderFailed,      // OSMesa context, framebuffer or PNG failure
   kIoError,           // cannot write an output file
   kInternal,          // a broken internal invariant reached the API boundary
+  kInvalidPreset,     // a protocol preset file is malformed (unknown field, wrong type, out of range)
 };
 
 // Stable lower-case name, used in JSON output and CLI messages.

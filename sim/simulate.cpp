@@ -12,6 +12,7 @@
 #include <time.h>
 
 #include "sim/bullet_world.h"
+#include "sim/close_phase.h"
 
 namespace graspcheck {
 namespace {
@@ -790,6 +791,24 @@ Expected<double> TimeBareStepping(const SimContext& ctx, const GraspCandidate& g
   }
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &b);
   return (b.tv_sec - a.tv_sec) + 1e-9 * (b.tv_nsec - a.tv_nsec);
+}
+
+ProtocolResult CloseAndSettle(const SimContext& ctx, const GraspCandidate& grasp, SettledGrasp* out,
+                              std::vector<SimState>* states) {
+  Settled settled;
+  ProtocolResult r = RunClose(ctx, grasp, &settled, states);
+  out->held = r.outcome == Outcome::kHeld;
+  if (out->held) {
+    out->state = settled.state;
+    out->X_WG = settled.X_WG;
+  }
+  return r;
+}
+
+void StartSettledBranch(BulletWorld& w, const SimContext& ctx, const SettledGrasp& s, const Eigen::Vector3d& g_W) {
+  w.Restore(s.state);
+  w.SetObjectGravity(g_W);
+  HoldFingers(w, ctx);
 }
 
 Status CheckProtocols(const std::vector<std::string>& protocols) {

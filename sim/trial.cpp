@@ -111,6 +111,7 @@ nlohmann::json ToJson(const TrialRecord& r) {
   j["snapshot_error"] = r.snapshot_error;
   j["error"] = r.error;
   j["wall_time"] = r.wall_time;
+  if (r.presets.is_object() && !r.presets.empty()) j["presets"] = r.presets;
   return j;
 }
 
@@ -156,6 +157,7 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   r.snapshot_error = j.value("snapshot_error", "");
   r.error = j.value("error", "");
   r.wall_time = j.value("wall_time", 0.0);
+  if (j.contains("presets") && j.at("presets").is_object()) r.presets = j.at("presets");
   return r;
 }
 

@@ -68,6 +68,9 @@ struct TrialRecord {
   std::vector<std::string> snapshots;  // PNG paths relative to the results folder
   std::string snapshot_error;        // non-empty when a snapshot failed (trial still recorded)
   std::string error;                 // non-empty when the trial could not run at all
+  // Protocol presets (sim/preset.h): {name: {verdict, held, graded quantities}}; written only
+  // when presets ran (an empty object is not written).
+  nlohmann::json presets = nlohmann::json::object();
   double wall_time = 0;              // s
 };
 
