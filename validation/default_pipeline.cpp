@@ -18,6 +18,7 @@
 #include "render/renderer.h"
 #include "render/snapshots.h"
 #include "sim/simulate.h"
+#include "validation/preset_files.h"
 #include "validation/results.h"
 #include "validation/trial_verdict.h"
 #include "validation/run.h"
@@ -43,6 +44,9 @@ struct UnitState {
   // Bullet contexts are not thread-safe: a worker takes one, uses it, puts it back.
   mutable std::mutex mutex;
   mutable std::vector<std::shared_ptr<SimContext>> contexts;
+  // Protocol presets (suite "presets"), built by the first trial that needs them.
+  mutable std::shared_ptr<PresetRunner> preset_runner;
+  mutable std::string preset_error;
   mutable double snapshot_seconds = 0;
   // The picture of how each trial ended (DecidingSnapshot), for the contact sheet (in memory: small images).
   mutable std::map<int, Image> sheet_frames;
@@ -356,6 +360,27 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
   return pu;
 }
 
+// Every suite preset's verdict on one grasp (sim/preset.h); the runner is built once per unit.
+nlohmann::json RunSuitePresets(const Suite& suite, const UnitState& st, const GraspCandidate& grasp,
+                               const TrialRecord& rec) {
+  std::shared_ptr<PresetRunner> runner;
+  {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (!st.preset_runner && st.preset_error.empty()) {
+      auto presets = ResolvePresets(suite.presets, suite.asset_dir);
+      auto made = presets ? PresetRunner::Make(st.problem.gripper, st.sim_object, st.sim_params, *presets)
+                          : Expected<std::shared_ptr<PresetRunner>>(presets.error());
+      if (made) st.preset_runner = *made;
+      else st.preset_error = made.error().ToString();
+    }
+    runner = st.preset_runner;
+  }
+  if (runner) return runner->Run(grasp, rec);
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& name : suite.presets) out[name] = {{"verdict", "excluded"}, {"held", false}, {"detail", st.preset_error}};
+  return out;
+}
+
 TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& planned, int grasp_id,
                           const std::string& out_dir, const std::string& unit_dir) {
   const auto& st = *std::static_pointer_cast<const UnitState>(planned.state);
@@ -388,6 +413,7 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
   }
   std::vector<SimState> states;
   rec = RunTrial(*ctx, grasp, suite.protocols, suite.snapshots ? &states : nullptr);
+  if (!suite.presets.empty()) rec.presets = RunSuitePresets(suite, st, grasp, rec);
   rec.wall_time = Since(t0);
   {
     std::lock_guard<std::mutex> lock(st.mutex);

@@ -63,6 +63,13 @@ RegressReport CompareRuns(const RunResults& base, const RunResults& cur, const R
       for (const auto& cp : ct->protocols)
         if (bp.protocol == cp.protocol && bp.outcome != cp.outcome)
           rep.flips.push_back({obj, grip, bp.protocol, gid, OutcomeName(bp.outcome), OutcomeName(cp.outcome)});
+    // Per preset (sim/preset.h): its verdict, where both runs ran the preset ("preset:NAME").
+    if (bt->presets.is_object() && ct->presets.is_object())
+      for (const auto& [name, bv] : bt->presets.items()) {
+        if (!ct->presets.contains(name)) continue;
+        const std::string b = bv.value("verdict", ""), c = ct->presets.at(name).value("verdict", "");
+        if (b != c) rep.flips.push_back({obj, grip, "preset:" + name, gid, b, c});
+      }
     if (bt->predicted_force_closure != ct->predicted_force_closure)
       rep.flips.push_back({obj, grip, "predicted_force_closure", gid, bt->predicted_force_closure ? "yes" : "no",
                            ct->predicted_force_closure ? "yes" : "no"});

@@ -25,7 +25,7 @@ struct RegressTolerances {
 };
 
 struct VerdictFlip {
-  std::string object, gripper, protocol;  // protocol "all" = held in every protocol
+  std::string object, gripper, protocol;  // protocol "all" = held in every protocol; "preset:NAME" a preset's verdict
   int grasp_id = 0;
   std::string baseline, current;          // outcome names (or held/failed for "all")
 };

@@ -1,4 +1,5 @@
 #include "validation/report_html.h"
+#include "validation/preset_agreement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -255,6 +256,8 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
     if (m.metric == "epsilon")
       h << "<figure>" << ReliabilitySvg(m) << "<figcaption>success rate by &epsilon; bin, 95% bootstrap bars</figcaption></figure>";
   h << "</div>\n";
+
+  h << PresetAgreementHtml(PresetAgreement(r.trials, PresetAgreementParams(r.suite)));
 
   // Per object.
   h << "<h2>Per object</h2>\n";

@@ -11,6 +11,7 @@
 #include "planner/version.h"
 #include "render/gl_info.h"
 #include "sim/bullet_version.h"
+#include "validation/preset_agreement.h"
 #include "validation/report_html.h"
 #include "validation/trial_verdict.h"
 #include "validation/trials_jsonl.h"
@@ -240,6 +241,8 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
                   {"runner_up", agreement.runner_up},
                   {"auc_margin", ToJson(agreement.auc_margin)}};
   j["agreement"] = ToJson(agreement);
+  // Protocol presets (only when the trials carry preset verdicts: other summaries are unchanged).
+  if (auto presets = PresetAgreement(r.trials, PresetAgreementParams(r.suite)); !presets.empty()) j["presets"] = presets;
   const RunTiming& tm = r.timing;
   const double busy = tm.plan_seconds + tm.sim_seconds + tm.render_seconds;
   auto share = [&](double s) { return busy > 0 ? s / busy : 0.0; };

@@ -366,6 +366,10 @@ double FisherExactTwoSided(int a, int b, int c, int d) {
   return std::min(1.0, p);
 }
 
+Interval BootstrapInterval(double value, std::vector<double> replicates, double confidence) {
+  return MakeInterval(value, std::move(replicates), confidence);
+}
+
 uint64_t UniformIndex(uint64_t raw, uint64_t n) {
   return static_cast<uint64_t>((static_cast<unsigned __int128>(raw) * n) >> 64);
 }

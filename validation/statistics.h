@@ -45,6 +45,10 @@ double FisherExactTwoSided(int a, int b, int c, int d);
 // Uniform integer in [0, n) from one raw 64-bit draw (multiply-shift; portable bit for bit).
 uint64_t UniformIndex(uint64_t raw, uint64_t n);
 
+// Percentile interval of bootstrap replicates around `value` (NaN replicates dropped; lo/hi NaN
+// with fewer than 20 defined replicates or a NaN value).
+Interval BootstrapInterval(double value, std::vector<double> replicates, double confidence);
+
 // Linear-interpolation quantile (type 7) of a sorted sample; q in [0, 1].
 double SortedQuantile(const std::vector<double>& sorted, double q);
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "planner/file_io.h"
+#include "validation/preset_files.h"
 
 namespace graspcheck {
 namespace fs = std::filesystem;
@@ -160,7 +161,7 @@ Expected<Suite> DefaultSuite(const std::string& asset_dir) {
 Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir) {
   if (!j.is_object()) return MakeError(ErrorCode::kUnreadableFormat, "a suite must be a JSON object");
   static const std::set<std::string> kKnown = {
-      "name", "objects", "grippers", "grasps_per_object", "candidates", "strategy", "planner", "protocols",
+      "name", "objects", "grippers", "grasps_per_object", "candidates", "strategy", "planner", "protocols", "presets",
       "sim", "seed", "snapshots", "figures", "image_width", "image_height", "bootstrap_samples",
       "reliability_bins", "description", "source", "source_root"};
   for (const auto& [k, v] : j.items())
@@ -197,6 +198,12 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
     s.planner = j.value("planner", s.planner);
     if (j.contains("protocols")) s.protocols = j["protocols"].get<std::vector<std::string>>();
     s.sim = j.value("sim", s.sim);
+    if (j.contains("presets")) {
+      s.presets = j["presets"].get<std::vector<std::string>>();
+      for (auto& p : s.presets)  // a preset file (not a bundled name) resolves against the suite
+        if (p.find('/') != std::string::npos || (p.size() > 5 && p.substr(p.size() - 5) == ".json")) p = Resolve(base_dir, p);
+      if (auto r = ResolvePresets(s.presets, asset_dir); !r) return MakeError(r.error().code, "suite presets: " + r.error().message);
+    }
     s.seed = j.value("seed", s.seed);
     s.snapshots = j.value("snapshots", s.snapshots);
     s.figures = j.value("figures", s.figures);
@@ -303,6 +310,7 @@ nlohmann::json ToJson(const Suite& s) {
   j["planner"] = s.planner;
   j["protocols"] = s.protocols;
   j["sim"] = s.sim;
+  if (!s.presets.empty()) j["presets"] = s.presets;  // absent: suites without presets record as before
   j["seed"] = s.seed;
   j["snapshots"] = s.snapshots;
   j["figures"] = s.figures;

@@ -31,6 +31,9 @@ struct Suite {
   nlohmann::json planner = nlohmann::json::object();  // further planner / decomposition options
   std::vector<std::string> protocols = {"close", "gravity6", "shake", "wrench", "lift"};
   nlohmann::json sim = nlohmann::json::object();      // simulation parameter overrides
+  // Protocol presets run on every grasp besides the protocols (bundled names or preset file
+  // paths, resolved against the suite's folder; docs/protocols.md). Empty: none.
+  std::vector<std::string> presets;
   uint64_t seed = 1;                     // everything random derives from this
   bool snapshots = true;                 // per-trial snapshots and contact sheets
   bool figures = true;                   // decomposition and grasp figures per object
