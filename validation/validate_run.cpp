@@ -146,6 +146,11 @@ nlohmann::json ValidationJobIdentity(const ValidationJob& job) {
   j["grasps_hash"] = job.grasps_hash;
   j["protocols"] = job.protocols;
   j["sim_params"] = job.params.ToJson();
+  if (!job.presets.empty()) {  // absent without presets: job.json as before
+    nlohmann::json presets = nlohmann::json::array();
+    for (const auto& p : job.presets) presets.push_back(ToJson(p));
+    j["presets"] = presets;
+  }
   return j;
 }
 
@@ -234,6 +239,12 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
   // One context up front: a bad object or parameter set stops the run with a clear error.
   auto first = MakeSimContext(job.gripper, job.object, job.params);
   if (!first) return first.error();
+  std::shared_ptr<PresetRunner> presets;  // thread-safe: one for every worker
+  if (!job.presets.empty()) {
+    auto made = PresetRunner::Make(job.gripper, job.object, job.params, job.presets);
+    if (!made) return made.error();
+    presets = *made;
+  }
 
   std::vector<int> todo;
   for (int i = 0; i < n; ++i)
@@ -306,6 +317,7 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
         }
         std::vector<SimState> states;
         rec = RunTrial(*ctx, g, job.protocols, &states);
+        if (presets) rec.presets = presets->Run(g, rec);
         rec.states = std::move(states);
         ran = true;
       } catch (const std::exception& e) {

@@ -17,6 +17,7 @@
 #include "planner/grasp_io.h"
 #include "planner/gripper.h"
 #include "planner/scene.h"
+#include "sim/preset.h"
 #include "sim/simulate.h"
 #include "sim/trial.h"
 
@@ -32,6 +33,7 @@ struct ValidationJob {
   TriangleMesh object_O;                   // the object mesh (for snapshots)
   std::string grasps_hash;                 // FNV-1a of the grasps file's bytes (ValidationJobIdentity)
   ObjectDescription description;           // what the object is (grasps.json's object block)
+  std::vector<Preset> presets;             // protocol presets run on every grasp too (sim/preset.h)
 };
 
 struct ValidateOptions {

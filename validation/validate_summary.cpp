@@ -1,6 +1,7 @@
 #include "validation/validate_summary.h"
 
 #include "planner/version.h"
+#include "validation/preset_agreement.h"
 
 namespace graspcheck {
 
@@ -16,7 +17,7 @@ OutcomeCounts CountOutcomes(const std::vector<TrialRecord>& records) {
 
 nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJob& job, const ValidateSummary& sum,
                                    const OutcomeCounts& c, int jobs, const std::vector<std::string>& notes) {
-  return {{"graspcheck_version", Version()},
+  nlohmann::json j = {{"graspcheck_version", Version()},
           {"grasps_file", in.grasps_path},
           {"object", job.object.name},
           {"object_description", ObjectDescriptionToJson(job.description)},
@@ -38,6 +39,9 @@ nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJ
             {"not_fc_failed", c.not_fc_failed}}},
           {"sim_params", job.params.ToJson()},
           {"notes", notes}};
+  // Protocol presets: their agreement on these grasps (only when presets ran).
+  if (auto presets = PresetAgreement(sum.records, AgreementParams{}); !presets.empty()) j["presets"] = presets;
+  return j;
 }
 
 }  // namespace graspcheck

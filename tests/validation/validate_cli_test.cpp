@@ -149,6 +149,51 @@ TEST(ValidateCli, BadInputsGiveClearExitCodes) {
   EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
 }
 
+// Issue 15: --preset runs protocol presets on every grasp; the same verdicts with 1 and 2 jobs.
+TEST(ValidateCli, PresetsGiveEveryTrialAVerdictPerPreset) {
+  std::vector<std::vector<std::string>> runs;
+  for (const char* jobs : {"1", "2"}) {
+    const std::string out = TempDir(std::string("presets_") + jobs);
+    CliRun r = Tool("validate " + BoxPlan() + "/grasps.json --grasps 4 --preset graspgen,dexgraspnet2,graspcheck --jobs " +
+                    jobs + " --out " + out);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("preset graspgen"), std::string::npos) << r.out;
+    runs.push_back(Lines(out + "/trials.jsonl"));
+    const auto summary = nlohmann::json::parse(ReadFile(out + "/validate.json").value());
+    EXPECT_EQ(summary["presets"]["presets"], nlohmann::json({"dexgraspnet2", "graspcheck", "graspgen"}));
+  }
+  ASSERT_EQ(runs[0].size(), 4u);
+  for (size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(Canonical(runs[1][i]), Canonical(runs[0][i])) << "line " << i;
+    const auto j = nlohmann::json::parse(runs[0][i]);
+    for (const char* name : {"graspgen", "dexgraspnet2", "graspcheck"}) {
+      ASSERT_TRUE(j["presets"].contains(name)) << runs[0][i];
+      const std::string v = j["presets"][name]["verdict"];
+      EXPECT_TRUE(v == "held" || v == "failed" || v == "excluded") << v;
+    }
+    // The graspcheck preset is today's rule, read from the same record.
+    bool held = true;
+    for (const auto& p : j["protocols"]) held = held && p["outcome"] == "held";
+    if (j["presets"]["graspcheck"]["verdict"] != "excluded") EXPECT_EQ(j["presets"]["graspcheck"]["held"], held);
+  }
+}
+
+TEST(ValidateCli, BadPresetsAreNamedErrors) {
+  const std::string out = TempDir("bad_presets");
+  CliRun r = Tool("validate " + BoxPlan() + "/grasps.json --preset graspgen,nope --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("unknown preset 'nope'"), std::string::npos) << r.out;
+  {
+    std::ofstream f(out + "/mine.json");
+    f << R"({"name": "mine", "disturbances": [{"kind": "gravity", "duration": 1, "directions": [[0, 0, -1]],
+            "wobble": 2}], "success": {"contact": "any"}})";
+  }
+  r = Tool("validate " + BoxPlan() + "/grasps.json --preset " + out + "/mine.json --out " + out);
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(r.out.find("invalid_preset"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown field 'wobble'"), std::string::npos) << r.out;
+}
+
 // Issue 4: validate runs on the planner's output for every bundled object and gripper.
 TEST(ValidateCli, RunsOnEveryBundledObjectAndGripper) {
   for (const auto& entry : fs::directory_iterator(kAssets)) {

@@ -10,6 +10,8 @@
 #include "planner/mesh_io.h"
 #include "validation/cli/command.h"
 #include "validation/cli/parse.h"
+#include "planner/gripper.h"
+#include "validation/preset_files.h"
 #include "validation/validate_run.h"
 #include "validation/validate_summary.h"
 
@@ -32,7 +34,7 @@ int RunValidate(const std::vector<std::string>& argv) {
   setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   ValidationInputs in;
   SimParams params;
-  std::string out, protocol_list = settings::kProtocols.default_value, units;
+  std::string out, protocol_list = settings::kProtocols.default_value, units, preset_list;
   int jobs = static_cast<int>(settings::kJobs.default_value);
   bool resume = false, snapshots = false;
   in.collision = "acd";
@@ -41,6 +43,9 @@ int RunValidate(const std::vector<std::string>& argv) {
   p.Text("-o,--out", &out, "output folder (required)", "DIR");
   p.Text("-p,--protocols", &protocol_list, std::string("comma-separated protocols [default ") +
                                               settings::kProtocols.default_value + "]", "LIST");
+  p.Text("--preset", &preset_list, "comma-separated protocol presets run on every grasp too: bundled names (" +
+                                      std::to_string(BundledPresetNames(AssetDirectory()).size()) +
+                                      " in assets/protocols) or preset files (docs/protocols.md)", "LIST");
   p.Int("-j,--jobs", settings::kJobs, &jobs);
   p.Flag("--resume", &resume, "keep the finished trials already in DIR/trials.jsonl");
   p.Int("-n,--grasps", settings::kGrasps, &in.max_grasps);
@@ -80,6 +85,12 @@ int RunValidate(const std::vector<std::string>& argv) {
   if (!job) return Fail(job.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
                         job.error().ToString());
   job->protocols = protocols;
+  if (!preset_list.empty()) {
+    auto presets = ResolvePresets(SplitPresetList(preset_list), AssetDirectory());
+    if (!presets) return Fail(presets.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
+                              "--preset: " + presets.error().ToString());
+    job->presets = std::move(*presets);
+  }
   for (const auto& n : notes) std::fprintf(stderr, "graspcheck: note: %s\n", n.c_str());
   if (auto st = MakeDirectories(out); !st.ok()) return Fail(kExitIoError, st.error().ToString());
 
@@ -131,6 +142,15 @@ int RunValidate(const std::vector<std::string>& argv) {
   }
   std::printf("  force closure predicted: held %d, failed %d; not predicted: held %d, failed %d\n", counts.fc_held,
               counts.fc_failed, counts.not_fc_held, counts.not_fc_failed);
+  for (const Preset& pr : job->presets) {
+    int held = 0, judged = 0;
+    for (const auto& r : sum->records) {
+      const std::string v = r.presets.is_object() && r.presets.contains(pr.name) ? r.presets[pr.name].value("verdict", "") : "";
+      judged += v == "held" || v == "failed";
+      held += v == "held";
+    }
+    std::printf("  preset %-18s held %d of %d judged\n", pr.name.c_str(), held, judged);
+  }
   std::printf("  wrote %s\n", opt.trials_path.c_str());
   return kExitOk;
 }
