@@ -7,8 +7,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "sim/close_phase.h"
-#include "sim/strict_json.h"
+#include "sim/close_phase_internal.h"
+#include "sim/strict_json_internal.h"
 
 namespace graspcheck {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <functional>
 
-#include "sim/close_phase.h"
-#include "sim/strict_json.h"
+#include "sim/close_phase_internal.h"
+#include "sim/strict_json_internal.h"
 
 namespace graspcheck {
 namespace {

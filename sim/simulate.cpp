@@ -12,7 +12,7 @@
 #include <time.h>
 
 #include "sim/bullet_world.h"
-#include "sim/close_phase.h"
+#include "sim/close_phase_internal.h"
 
 namespace graspcheck {
 namespace {
