@@ -796,7 +796,7 @@ Expected<double> TimeBareStepping(const SimContext& ctx, const GraspCandidate& g
 ProtocolResult CloseAndSettle(const SimContext& ctx, const GraspCandidate& grasp, SettledGrasp* out,
                               std::vector<SimState>* states) {
   Settled settled;
-  ProtocolResult r = RunClose(ctx, grasp, &settled, states);
+  ProtocolResult r = RunClose(ctx, grasp, FingerDrives(ctx, grasp), &settled, states);
   out->held = r.outcome == Outcome::kHeld;
   if (out->held) {
     out->state = settled.state;
