@@ -2,12 +2,14 @@
 #include "validation/preset_agreement.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "validation/report_plots.h"
 #include "validation/trial_verdict.h"
 #include "planner/version.h"
 
@@ -15,8 +17,6 @@ namespace graspcheck {
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* const kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
 
 std::string Fmt(double v, int digits = 3) {
   if (!std::isfinite(v)) return "n/a";
@@ -44,113 +44,6 @@ bool Exists(const std::string& dir, const std::string& rel) {
   return !rel.empty() && fs::is_regular_file(fs::path(dir) / rel, ec);
 }
 
-// A plot frame: maps data to SVG pixels and draws axes with ticks.
-struct Plot {
-  double x0, x1, y0, y1;
-  int w = 360, h = 280, left = 52, right = 12, top = 14, bottom = 42;
-  bool x_ticks = true;
-  double X(double x) const { return left + (x - x0) / (x1 - x0) * (w - left - right); }
-  double Y(double y) const { return h - bottom - (y - y0) / (y1 - y0) * (h - top - bottom); }
-  std::string Open(const std::string& title, const std::string& xlabel, const std::string& ylabel) const {
-    std::ostringstream s;
-    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" viewBox=\"0 0 " << w
-      << " " << h << "\" role=\"img\" aria-label=\"" << HtmlEscape(title) << "\">";
-    s << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << (w - left - right) << "\" height=\""
-      << (h - top - bottom) << "\" fill=\"#fafafa\" stroke=\"#999\"/>";
-    for (int k = 0; k <= 4; ++k) {
-      const double fx = x0 + (x1 - x0) * k / 4, fy = y0 + (y1 - y0) * k / 4;
-      if (x_ticks)
-        s << "<text x=\"" << Fmt(X(fx), 1) << "\" y=\"" << (h - bottom + 14) << "\" font-size=\"10\" text-anchor=\"middle\">"
-          << FmtG(fx) << "</text>";
-      s << "<text x=\"" << (left - 4) << "\" y=\"" << Fmt(Y(fy) + 3, 1) << "\" font-size=\"10\" text-anchor=\"end\">"
-        << FmtG(fy) << "</text>";
-      s << "<line x1=\"" << left << "\" x2=\"" << (w - right) << "\" y1=\"" << Fmt(Y(fy), 1) << "\" y2=\""
-        << Fmt(Y(fy), 1) << "\" stroke=\"#e4e4e4\"/>";
-    }
-    s << "<text x=\"" << (left + (w - left - right) / 2) << "\" y=\"" << (h - 8)
-      << "\" font-size=\"11\" text-anchor=\"middle\">" << HtmlEscape(xlabel) << "</text>";
-    s << "<text transform=\"translate(13," << (top + (h - top - bottom) / 2)
-      << ") rotate(-90)\" font-size=\"11\" text-anchor=\"middle\">" << HtmlEscape(ylabel) << "</text>";
-    return s.str();
-  }
-};
-
-std::string RocSvg(const AgreementGroup& g) {
-  Plot p{0, 1, 0, 1};
-  std::ostringstream s;
-  s << p.Open("ROC curves", "false positive rate", "true positive rate (held in all protocols)");
-  s << "<line x1=\"" << p.X(0) << "\" y1=\"" << p.Y(0) << "\" x2=\"" << p.X(1) << "\" y2=\"" << p.Y(1)
-    << "\" stroke=\"#bbb\" stroke-dasharray=\"4 3\"/>";
-  int k = 0;
-  for (const auto& m : g.metrics) {
-    const char* color = kPalette[k % 8];
-    if (m.roc.size() >= 2) {
-      s << "<polyline fill=\"none\" stroke=\"" << color << "\" stroke-width=\"1.8\" points=\"";
-      for (const auto& pt : m.roc) s << Fmt(p.X(pt.fpr), 1) << "," << Fmt(p.Y(pt.tpr), 1) << " ";
-      s << "\"/>";
-    }
-    s << "<rect x=\"" << (p.X(0.52)) << "\" y=\"" << (p.Y(0.36) + 13 * k - 7) << "\" width=\"10\" height=\"3\" fill=\""
-      << color << "\"/><text x=\"" << (p.X(0.52) + 14) << "\" y=\"" << (p.Y(0.36) + 13 * k) << "\" font-size=\"10\">"
-      << HtmlEscape(m.metric) << " " << Fmt(m.roc_auc.value) << "</text>";
-    ++k;
-  }
-  s << "</svg>";
-  return s.str();
-}
-
-std::string ScatterSvg(const RunResults& r) {
-  std::vector<std::pair<double, double>> pts;
-  std::vector<bool> held;
-  double xmax = 0, ymax = 0;
-  for (const auto& t : r.trials) {
-    double eps;
-    if (!TrialCounts(t) || t.empirical_epsilon < 0 || !TrialMetric(t, "epsilon", &eps) || !std::isfinite(eps)) continue;
-    pts.push_back({eps, t.empirical_epsilon});
-    held.push_back(t.held_all);
-    xmax = std::max(xmax, eps);
-    ymax = std::max(ymax, t.empirical_epsilon);
-  }
-  if (pts.empty()) return "<p class=\"note\">No trial ran the wrench protocol, so there is no empirical &epsilon;.</p>";
-  Plot p{0, xmax > 0 ? xmax * 1.05 : 1, 0, ymax > 0 ? ymax * 1.05 : 1};
-  std::ostringstream s;
-  s << p.Open("epsilon against empirical epsilon", "analytic \xCE\xB5 (Ferrari-Canny L1)", "empirical \xCE\xB5 (wrench protocol)");
-  for (size_t i = 0; i < pts.size(); ++i)
-    s << "<circle cx=\"" << Fmt(p.X(pts[i].first), 1) << "\" cy=\"" << Fmt(p.Y(pts[i].second), 1)
-      << "\" r=\"3\" fill=\"" << (held[i] ? "#2ca02c" : "#d62728") << "\" fill-opacity=\"0.7\"/>";
-  s << "<text x=\"" << (p.left + 6) << "\" y=\"" << (p.top + 12) << "\" font-size=\"10\" fill=\"#2ca02c\">held all</text>";
-  s << "<text x=\"" << (p.left + 56) << "\" y=\"" << (p.top + 12) << "\" font-size=\"10\" fill=\"#d62728\">failed</text>";
-  s << "</svg>";
-  return s.str();
-}
-
-std::string ReliabilitySvg(const MetricAgreement& m) {
-  if (m.reliability.empty()) return "<p class=\"note\">No trials.</p>";
-  Plot p{0, double(m.reliability.size()), 0, 1};
-  p.x_ticks = false;
-  std::ostringstream s;
-  s << p.Open("success rate by " + m.metric + " bin", m.metric + " range of each bin (equal counts)", "held in all protocols");
-  for (size_t b = 0; b < m.reliability.size(); ++b) {
-    const auto& rb = m.reliability[b];
-    const double rate = std::isfinite(rb.success_rate.value) ? rb.success_rate.value : 0;
-    const double xa = p.X(b + 0.15), xb = p.X(b + 0.85);
-    s << "<rect x=\"" << Fmt(xa, 1) << "\" y=\"" << Fmt(p.Y(rate), 1) << "\" width=\"" << Fmt(xb - xa, 1)
-      << "\" height=\"" << Fmt(p.Y(0) - p.Y(rate), 1) << "\" fill=\"#1f77b4\" fill-opacity=\"0.75\"/>";
-    if (std::isfinite(rb.success_rate.lo) && std::isfinite(rb.success_rate.hi)) {
-      const double xm = p.X(b + 0.5);
-      s << "<line x1=\"" << Fmt(xm, 1) << "\" x2=\"" << Fmt(xm, 1) << "\" y1=\"" << Fmt(p.Y(rb.success_rate.lo), 1)
-        << "\" y2=\"" << Fmt(p.Y(rb.success_rate.hi), 1) << "\" stroke=\"#333\" stroke-width=\"1.5\"/>";
-    }
-    s << "<text x=\"" << Fmt(p.X(b + 0.5), 1) << "\" y=\"" << Fmt(std::max(p.Y(rate) - 4, double(p.top + 10)), 1)
-      << "\" font-size=\"9\" text-anchor=\"middle\">n=" << rb.n << "</text>";
-    s << "<text x=\"" << Fmt(p.X(b + 0.5), 1) << "\" y=\"" << (p.h - p.bottom + 12)
-      << "\" font-size=\"8\" text-anchor=\"middle\">" << FmtG(rb.metric_lo) << "</text>";
-    s << "<text x=\"" << Fmt(p.X(b + 0.5), 1) << "\" y=\"" << (p.h - p.bottom + 21)
-      << "\" font-size=\"8\" text-anchor=\"middle\">&#8211;" << FmtG(rb.metric_hi) << "</text>";
-  }
-  s << "</svg>";
-  return s.str();
-}
-
 std::string MetricTable(const AgreementGroup& g) {
   std::ostringstream s;
   s << "<table><tr><th>metric</th><th>n</th><th>ROC-AUC [95% CI]</th><th>Spearman vs empirical &epsilon; [95% CI]</th>"
@@ -160,10 +53,118 @@ std::string MetricTable(const AgreementGroup& g) {
     s << "<tr><td>" << HtmlEscape(m.metric) << "</td><td>" << m.n << "</td><td>" << FmtInterval(m.roc_auc) << "</td><td>"
       << FmtInterval(m.spearman) << " (n=" << m.spearman_n << ")</td><td>" << FmtG(m.table.threshold) << "</td><td>"
       << m.table.predicted_held << "</td><td>" << m.table.predicted_not_held << "</td><td>" << m.table.rejected_held
-      << "</td><td>" << m.table.rejected_not_held << "</td><td>" << FmtInterval(m.table.accuracy) << "</td></tr>";
+      << "</td><td>" << m.table.rejected_not_held << "</td>";
+    if (m.degenerate)
+      s << "<td class=\"note\" title=\"at its threshold the metric predicts the same class for every trial\">"
+        << "degenerate: predicts " << (m.table.predicted_held + m.table.predicted_not_held > 0 ? "held" : "failed")
+        << " for every trial, not scored</td>";
+    else
+      s << "<td>" << FmtInterval(m.table.accuracy) << "</td>";
+    s << "</tr>";
   }
   s << "</table>";
   return s.str();
+}
+
+// A name as an HTML id: lower-case letters, digits, '-' and '_' only.
+std::string Anchor(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) ? static_cast<char>(std::tolower(u)) : (c == '_' ? '_' : '-');
+  }
+  return out;
+}
+
+std::string TrialAnchor(const TrialRecord& t) {
+  return "trial-" + Anchor(t.object) + "-" + Anchor(GripperStem(t.gripper)) + "-" + std::to_string(t.grasp_id);
+}
+
+// A plot of ReportPlots, as the page shows it: the double-column SVG, which opens full size
+// when clicked, and links to the paper versions and the data.
+std::string PlotFigure(const ReportPlot& p, const std::string& dir) {
+  const std::string svg = ReportPlotPath(p.stem, kDoubleColumn.suffix, "svg");
+  if (!Exists(dir, svg)) return "";
+  std::ostringstream s;
+  s << "<figure id=\"fig-" << Anchor(p.stem) << "\"><a href=\"" << HtmlEscape(svg) << "\"><img class=\"plot\" src=\""
+    << HtmlEscape(svg) << "\" alt=\"" << HtmlEscape(p.plot.title) << "\"></a><figcaption>" << HtmlEscape(p.caption)
+    << ". Paper sizes:";
+  for (const PlotSize& size : PaperSizes())
+    for (const char* ext : {"pdf", "svg"}) {
+      const std::string f = ReportPlotPath(p.stem, size.suffix, ext);
+      if (Exists(dir, f)) s << " <a href=\"" << HtmlEscape(f) << "\">" << size.suffix << " " << ext << "</a>";
+    }
+  const std::string csv = std::string(kPlotFolder) + "/" + p.stem + ".csv";
+  if (Exists(dir, csv)) s << "; data: <a href=\"" << HtmlEscape(csv) << "\">csv</a>";
+  s << ".</figcaption></figure>";
+  return s.str();
+}
+
+std::string PlotsOfSection(const std::vector<ReportPlot>& plots, const std::string& section, const std::string& dir) {
+  std::string figures;
+  for (const auto& p : plots)
+    if (p.section == section) figures += PlotFigure(p, dir);
+  return figures.empty() ? "" : "<div class=\"plots\">" + figures + "</div>\n";
+}
+
+// The disagreements a researcher wants to see: predicted force closure but failed, and
+// rejected by the planner but held. At most kGalleryPerClass of each, the most confident
+// predictions first; each links to its record, shown below it.
+std::string FailureGallery(const RunResults& r, const std::string& dir) {
+  constexpr size_t kGalleryPerClass = 12;
+  const std::vector<std::string> metrics = MetricNames(r.trials);
+  struct Class {
+    const char* title;
+    bool predicted, held;
+  };
+  std::ostringstream h;
+  for (const Class c : {Class{"Predicted force closure, failed in physics", true, false},
+                        Class{"Not force closure, held in physics", false, true}}) {
+    std::vector<const TrialRecord*> members;
+    for (const auto& t : r.trials)
+      if (TrialCounts(t) && t.predicted_force_closure == c.predicted && t.held_all == c.held) members.push_back(&t);
+    std::stable_sort(members.begin(), members.end(), [&](const TrialRecord* a, const TrialRecord* b) {
+      return c.predicted ? a->epsilon > b->epsilon : a->epsilon < b->epsilon;
+    });
+    h << "<h3>" << c.title << " (" << members.size() << ")</h3>\n";
+    if (members.empty()) {
+      h << "<p class=\"note\">None.</p>\n";
+      continue;
+    }
+    if (members.size() > kGalleryPerClass)
+      h << "<p class=\"note\">The " << kGalleryPerClass << " with the " << (c.predicted ? "highest" : "lowest")
+        << " analytic &epsilon; of " << members.size() << ".</p>\n";
+    members.resize(std::min(members.size(), kGalleryPerClass));
+    h << "<div class=\"plots\">";
+    for (const TrialRecord* t : members) {
+      const std::string id = TrialAnchor(*t);
+      h << "<figure class=\"gallery\"><a href=\"#" << id << "\">";
+      const int k = DecidingSnapshot(*t);
+      const std::string snap = k >= 0 ? t->snapshots[k] : "";
+      if (Exists(dir, snap))
+        h << "<img class=\"snap\" loading=\"lazy\" src=\"" << HtmlEscape(snap) << "\" alt=\"" << HtmlEscape(id) << "\">";
+      else
+        h << "<span class=\"note\">no snapshot</span>";
+      h << "</a><figcaption>" << HtmlEscape(t->object) << " / " << HtmlEscape(GripperStem(t->gripper)) << " grasp "
+        << t->grasp_id << "<br>";
+      for (const auto& m : metrics) {
+        double v;
+        if (TrialMetric(*t, m, &v)) h << HtmlEscape(m) << " " << FmtG(v) << "; ";
+      }
+      const ProtocolResult* d = DecidingProtocol(*t);
+      h << "<br>decided by " << HtmlEscape(d ? d->protocol + " (" + OutcomeName(d->outcome) + ")" : std::string("none"))
+        << "</figcaption></figure>";
+    }
+    h << "</div>\n";
+    for (const TrialRecord* t : members) {
+      nlohmann::json j = ToJson(*t);
+      j.erase("states");
+      h << "<details id=\"" << TrialAnchor(*t) << "\"><summary>record of " << HtmlEscape(t->object) << " / "
+        << HtmlEscape(GripperStem(t->gripper)) << " grasp " << t->grasp_id << "</summary><pre>"
+        << HtmlEscape(j.dump(1)) << "</pre></details>\n";
+    }
+  }
+  return h.str();
 }
 
 }  // namespace
@@ -184,6 +185,22 @@ std::string HtmlEscape(const std::string& in) {
 }
 
 std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std::string& dir) {
+  const std::vector<ReportPlot> plots = ReportPlots(r, a);
+  // Sections in page order; the table of contents lists each, and each has its anchor.
+  const std::vector<std::pair<const char*, const char*>> sections = {
+      {"summary", "Summary"},
+      {"force-closure", "Force closure predicted vs simulated"},
+      {"metrics", "Metric agreement"},
+      {"reliability", "Reliability per metric"},
+      {"per-gripper", "Per gripper"},
+      {"per-object", "Per object"},
+      {"gallery", "Disagreements"},
+      {"throughput", "Throughput"},
+      {"reproduce", "Reproduce"}};
+  auto heading = [&](size_t k) {
+    return std::string("<h2 id=\"") + sections[k].first + "\">" + sections[k].second +
+           " <a class=\"top\" href=\"#contents\">&uarr;</a></h2>\n";
+  };
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
@@ -194,10 +211,16 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
        "text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}"
        ".verdict{font-size:1.15em;background:#eef6ee;border-left:5px solid #2ca02c;padding:.6em 1em}"
        ".fail{color:#b00}.note{color:#666;font-size:13px}.plots{display:flex;flex-wrap:wrap;gap:14px}"
-       "figure{margin:0}figcaption{font-size:12px;color:#555}img.snap{width:160px;border:1px solid #ccc}"
-       "img.fig{max-width:380px;border:1px solid #ccc}details{margin:.4em 0}"
+       "figure{margin:0}figcaption{font-size:12px;color:#555;max-width:520px}img.snap{width:160px;border:1px solid #ccc}"
+       "img.fig{max-width:380px;border:1px solid #ccc}img.plot{width:520px;max-width:100%}details{margin:.4em 0}"
+       "figure.gallery{width:170px}figure.gallery figcaption{font-size:11px}a.top{font-size:.6em;text-decoration:none}"
+       "nav.toc{background:#f6f6f6;padding:.3em 1em;display:inline-block}pre{font-size:11px;overflow-x:auto}"
     << "</style></head><body>\n";
   h << "<h1>graspcheck report: " << HtmlEscape(r.suite.name) << "</h1>\n";
+  h << "<nav class=\"toc\" id=\"contents\"><b>Contents</b><ol>";
+  for (const auto& [id, title] : sections) h << "<li><a href=\"#" << id << "\">" << title << "</a></li>";
+  h << "</ol></nav>\n";
+
   int counted = 0, held = 0, excluded = 0, failed_units = 0;
   for (const auto& t : r.trials) {
     if (TrialCounts(t)) {
@@ -208,6 +231,7 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
     }
   }
   for (const auto& u : r.units) failed_units += u.ok ? 0 : 1;
+  h << heading(0);
   h << "<p>" << r.units.size() << " object &times; gripper units (" << failed_units << " failed), " << r.trials.size()
     << " trials: " << counted << " counted, " << held << " held in every protocol (" << r.suite.protocols.size()
     << " protocols: " << HtmlEscape([&] {
@@ -232,42 +256,55 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
       else
         h << ".";
     }
-    h << " 0.5 is chance; one DexGraspBench run gave &epsilon; 0.556.";
+    h << " An ROC-AUC of 0.5 is chance.";
   } else {
     h << "No metric could be scored: the counted trials do not include both grasps that held and grasps that failed.";
   }
   h << "</div>\n";
 
+  h << heading(1);
   const auto& fc = a.force_closure;
-  h << "<h2>Force closure predicted vs simulated</h2><table><tr><th></th><th>held in all protocols</th><th>failed</th></tr>"
+  h << "<table><tr><th></th><th>held in all protocols</th><th>failed</th></tr>"
     << "<tr><td>predicted force closure</td><td>" << fc.predicted_held << "</td><td>" << fc.predicted_not_held
     << "</td></tr><tr><td>not force closure</td><td>" << fc.rejected_held << "</td><td>" << fc.rejected_not_held
     << "</td></tr></table><p>accuracy " << FmtInterval(fc.accuracy) << "; P(held | force closure) "
     << FmtInterval(fc.precision) << "; P(failed | not force closure) " << FmtInterval(fc.negative_predictive) << ".</p>\n";
+  h << "<h3>Metrics on the trials predicted force closure only</h3>\n<p>" << a.force_closure_only.n
+    << " trials, " << a.force_closure_only.held
+    << " held. Does a metric still rank the grasps that the planner accepts? (Wrench-space metrics are &gt; 0 on all "
+       "of them, so their 2&times;2 tables are degenerate here; their ROC-AUC still ranks.)</p>"
+    << MetricTable(a.force_closure_only) << PlotsOfSection(plots, "force-closure", dir);
 
-  h << "<h2>Metric agreement (all objects)</h2>" << MetricTable(a.overall);
+  h << heading(2) << MetricTable(a.overall);
   h << "<p class=\"note\">Intervals: " << r.suite.bootstrap_samples
     << " seeded bootstrap resamples of the trials, percentile 95%. Thresholds: &gt; 0 for epsilon, epsilon_inf "
-       "and volume (force closure); the median for the other metrics.</p>\n";
-  h << "<div class=\"plots\"><figure>" << RocSvg(a.overall) << "<figcaption>ROC curves against held in all protocols"
-    << "</figcaption></figure><figure>" << ScatterSvg(r) << "<figcaption>analytic &epsilon; against empirical &epsilon;"
-    << "</figcaption></figure>";
-  for (const auto& m : a.overall.metrics)
-    if (m.metric == "epsilon")
-      h << "<figure>" << ReliabilitySvg(m) << "<figcaption>success rate by &epsilon; bin, 95% bootstrap bars</figcaption></figure>";
-  h << "</div>\n";
+       "and volume (force closure); the median for the other metrics. A metric that predicts the same class for "
+       "every trial at its threshold is marked degenerate and its accuracy is not scored.</p>\n";
+  h << PlotsOfSection(plots, "metrics", dir);
+
+  h << heading(3) << PlotsOfSection(plots, "reliability", dir);
+
+  h << heading(4);
+  for (const auto& g : a.per_gripper)
+    h << "<h3 id=\"gripper-" << Anchor(g.group) << "\">" << HtmlEscape(g.group) << "</h3><p>" << g.n << " trials, "
+      << g.held << " held.</p>" << MetricTable(g);
+  if (a.per_gripper.empty()) h << "<p class=\"note\">No counted trials.</p>\n";
 
   h << PresetAgreementHtml(PresetAgreement(r.trials, PresetAgreementParams(r.suite)));
 
   // Per object.
-  h << "<h2>Per object</h2>\n";
+  h << heading(5);
   std::map<std::string, const AgreementGroup*> groups;
   for (const auto& g : a.per_object) groups[g.group] = &g;
   std::vector<std::string> objects;
   for (const auto& u : r.units)
     if (std::find(objects.begin(), objects.end(), u.object) == objects.end()) objects.push_back(u.object);
+  h << "<p>";
+  for (const auto& obj : objects) h << "<a href=\"#object-" << Anchor(obj) << "\">" << HtmlEscape(obj) << "</a> ";
+  h << "</p>\n";
   for (const auto& obj : objects) {
-    h << "<h3>" << HtmlEscape(obj) << "</h3>\n<table><tr><th>gripper</th><th>status</th><th>trials</th><th>held all</th>"
+    h << "<h3 id=\"object-" << Anchor(obj) << "\">" << HtmlEscape(obj)
+      << "</h3>\n<table><tr><th>gripper</th><th>status</th><th>trials</th><th>held all</th>"
          "<th>force closure predicted</th>";
     for (const auto& p : r.suite.protocols) h << "<th>" << HtmlEscape(p) << " held</th>";
     h << "<th>plan s</th><th>sim s</th></tr>";
@@ -290,17 +327,18 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
     }
     h << "</table>\n";
     if (groups.count(obj)) h << MetricTable(*groups[obj]);
-    // Figures and contact sheets that exist.
+    // Figures and contact sheets that exist; each opens full size.
     std::ostringstream imgs;
     for (const auto& u : r.units) {
       if (u.object != obj) continue;
       for (const auto& f : u.figures)
         if (Exists(dir, f))
-          imgs << "<figure><img class=\"fig\" src=\"" << HtmlEscape(f) << "\" alt=\"" << HtmlEscape(fs::path(f).stem().string())
-               << "\"><figcaption>" << HtmlEscape(GripperStem(u.gripper) + ": " + fs::path(f).stem().string())
-               << "</figcaption></figure>";
+          imgs << "<figure><a href=\"" << HtmlEscape(f) << "\"><img class=\"fig\" src=\"" << HtmlEscape(f) << "\" alt=\""
+               << HtmlEscape(fs::path(f).stem().string()) << "\"></a><figcaption>"
+               << HtmlEscape(GripperStem(u.gripper) + ": " + fs::path(f).stem().string()) << "</figcaption></figure>";
       if (Exists(dir, u.contact_sheet))
-        imgs << "<figure><img class=\"fig\" src=\"" << HtmlEscape(u.contact_sheet) << "\" alt=\"contact sheet\"><figcaption>"
+        imgs << "<figure><a href=\"" << HtmlEscape(u.contact_sheet) << "\"><img class=\"fig\" src=\""
+             << HtmlEscape(u.contact_sheet) << "\" alt=\"contact sheet\"></a><figcaption>"
              << HtmlEscape(GripperStem(u.gripper)) << ": contact sheet, ordered by predicted &epsilon;</figcaption></figure>";
     }
     if (!imgs.str().empty()) h << "<div class=\"plots\">" << imgs.str() << "</div>\n";
@@ -311,27 +349,31 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
       for (const auto& sp : t.snapshots)
         if (Exists(dir, sp)) {
           ++snap_count;
-          snaps << "<img class=\"snap\" loading=\"lazy\" src=\"" << HtmlEscape(sp) << "\" alt=\""
-                << HtmlEscape(GripperStem(t.gripper) + " grasp " + std::to_string(t.grasp_id)) << "\" title=\""
+          snaps << "<a href=\"" << HtmlEscape(sp) << "\"><img class=\"snap\" loading=\"lazy\" src=\"" << HtmlEscape(sp)
+                << "\" alt=\"" << HtmlEscape(GripperStem(t.gripper) + " grasp " + std::to_string(t.grasp_id))
+                << "\" title=\""
                 << HtmlEscape(GripperStem(t.gripper) + " grasp " + std::to_string(t.grasp_id) + ", eps " + FmtG(t.epsilon) +
                               (t.held_all ? ", held" : ", failed"))
-                << "\">";
+                << "\"></a>";
         }
     }
     if (snap_count)
       h << "<details><summary>" << snap_count << " snapshots</summary>" << snaps.str() << "</details>\n";
   }
 
+  h << heading(6) << FailureGallery(r, dir);
+
   // Throughput and reproduction.
   const RunTiming& tm = r.timing;
   const double busy = tm.plan_seconds + tm.sim_seconds + tm.render_seconds;
-  h << "<h2>Throughput</h2><p>" << Fmt(tm.wall_seconds, 1) << " s end to end with " << tm.jobs << " job(s): "
+  h << heading(7) << "<p>" << Fmt(tm.wall_seconds, 1) << " s end to end with " << tm.jobs << " job(s): "
     << Fmt(tm.wall_seconds > 0 ? r.trials.size() / tm.wall_seconds : 0, 2) << " trials/s. Time shares: planning "
     << Fmt(busy > 0 ? 100 * tm.plan_seconds / busy : 0, 1) << " %, simulation "
     << Fmt(busy > 0 ? 100 * tm.sim_seconds / busy : 0, 1) << " %, rendering "
     << Fmt(busy > 0 ? 100 * tm.render_seconds / busy : 0, 1) << " %.</p>\n";
-  h << "<h2>Reproduce</h2><p>graspcheck " << Version() << ", suite seed " << r.suite.seed
-    << ". summary.json records the suite, parameters and input hashes; trials.csv holds every trial.</p>\n";
+  h << heading(8) << "<p>graspcheck " << Version() << ", suite seed " << r.suite.seed
+    << ". summary.json records the suite, parameters and input hashes; trials.csv holds every trial; plots/ holds "
+       "every plot as SVG and PDF at single- and double-column width, with its data as CSV.</p>\n";
   h << "</body></html>\n";
   return h.str();
 }

@@ -13,6 +13,7 @@
 #include "sim/bullet_version.h"
 #include "validation/preset_agreement.h"
 #include "validation/report_html.h"
+#include "validation/report_plots.h"
 #include "validation/trial_verdict.h"
 #include "validation/trials_jsonl.h"
 
@@ -260,6 +261,11 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
   return j;
 }
 
+const std::vector<std::string>& ResultsFolderOutputFolders() {
+  static const std::vector<std::string> kFolders = {kPlotFolder};
+  return kFolders;
+}
+
 const std::vector<std::string>& ResultsFolderOutputs() {
   static const std::vector<std::string> kOutputs = {"trials.jsonl", "trials.csv", "junit.xml", "report.html",
                                                     "summary.json"};
@@ -279,6 +285,8 @@ Status WriteResultsFolder(const RunResults& r, const AgreementReport& agreement,
   const std::vector<std::string> metrics = MetricNames(r.trials);
   if (auto s = WriteFileAtomic((fs::path(dir) / "trials.csv").string(), TrialsCsv(r.trials, metrics)); !s) return s;
   if (auto s = WriteFileAtomic((fs::path(dir) / "junit.xml").string(), JunitXml(r)); !s) return s;
+  // The plots before the page, which shows only the plot files that exist.
+  if (auto s = WriteReportPlots(ReportPlots(r, agreement), dir); !s) return s.error();
   if (auto s = WriteFileAtomic((fs::path(dir) / "report.html").string(), ReportHtml(r, agreement, dir)); !s) return s;
   // Last: a summary.json means the folder is complete.
   const nlohmann::json summary = SummaryJson(r, agreement);

@@ -26,7 +26,7 @@ std::string JunitXml(const RunResults& results);
 // separate "timing" block (the only part that differs between identical runs).
 nlohmann::json SummaryJson(const RunResults& results, const AgreementReport& agreement);
 
-// Writes trials.jsonl (in canonical order), trials.csv, junit.xml, report.html and, last,
+// Writes trials.jsonl (in canonical order), trials.csv, junit.xml, plots/, report.html and, last,
 // summary.json, each atomically. summary.json marks a finished run, so it is written only
 // when everything else is on disk.
 Status WriteResultsFolder(const RunResults& results, const std::string& dir);
@@ -34,5 +34,7 @@ Status WriteResultsFolder(const RunResults& results, const AgreementReport& agre
 
 // The files WriteResultsFolder writes, relative to the folder, in the order it writes them.
 const std::vector<std::string>& ResultsFolderOutputs();
+// The folders it writes whole (plots/: every plot as SVG, PDF and CSV; validation/report_plots.h).
+const std::vector<std::string>& ResultsFolderOutputFolders();
 
 }  // namespace graspcheck

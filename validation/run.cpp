@@ -498,6 +498,8 @@ Expected<RunResults> SuiteRun::Report() {
   const TaskTimer write_timer;
   for (const auto& f : ResultsFolderOutputs())
     if (auto s = folder_->Claim(f); !s) return s.error();
+  for (const auto& f : ResultsFolderOutputFolders())
+    if (auto s = folder_->ClaimFolder(f, /*whole=*/true); !s) return s.error();
   if (auto s = WriteResultsFolder(r, agreement, out_); !s) return s.error();
   r.agreement = agreement;
   if (tracing_) {

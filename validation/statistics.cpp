@@ -87,7 +87,23 @@ struct MetricStats {
   double auc = kNaN, spearman = kNaN;
   TableCounts table;
   std::vector<double> bin_rates;
+  std::vector<double> tpr_at_grid;  // kRocBandPoints values; empty without both classes
 };
+
+double GridFpr(int k) { return double(k) / (kRocBandPoints - 1); }
+
+// The ROC curve's step value (the highest TPR reached at FPR <= the grid point) on the grid.
+std::vector<double> TprOnGrid(const std::vector<double>& scores, const std::vector<bool>& labels) {
+  const std::vector<RocPoint> curve = RocCurve(scores, labels);
+  if (curve.empty()) return {};
+  std::vector<double> out(kRocBandPoints, 0.0);
+  size_t c = 0;
+  for (int k = 0; k < kRocBandPoints; ++k) {
+    while (c + 1 < curve.size() && curve[c + 1].fpr <= GridFpr(k) + 1e-12) ++c;
+    out[k] = curve[c].tpr;
+  }
+  return out;
+}
 
 struct MetricSetup {
   std::string name;
@@ -123,7 +139,7 @@ Columns MakeColumns(const std::vector<AgreementSample>& samples, const std::vect
 }
 
 MetricStats Evaluate(const Columns& cols, size_t metric, const std::vector<int>& idx, const MetricSetup& setup,
-                     int bins) {
+                     int bins, bool want_band = false) {
   MetricStats s;
   std::vector<double> scores;
   std::vector<bool> labels;
@@ -152,6 +168,7 @@ MetricStats Evaluate(const Columns& cols, size_t metric, const std::vector<int>&
     if (held) ++bin_held[b];
   }
   s.auc = RocAuc(scores, labels);
+  if (want_band) s.tpr_at_grid = TprOnGrid(scores, labels);
   s.spearman = SpearmanCorrelation(rank_x, rank_y);
   s.bin_rates.resize(bins);
   for (int b = 0; b < bins; ++b) s.bin_rates[b] = bin_n[b] ? double(bin_held[b]) / bin_n[b] : kNaN;
@@ -235,7 +252,8 @@ GroupOutput AnalyzeGroup(const std::string& name, const std::vector<AgreementSam
   std::vector<int> idx(n);
   for (int r = 0; r < params.bootstrap_samples && n > 0; ++r) {
     for (size_t k = 0; k < n; ++k) idx[k] = members[UniformIndex(rng(), n)];
-    for (size_t m = 0; m < setups.size(); ++m) reps[m].push_back(Evaluate(cols, m, idx, setups[m], bins));
+    for (size_t m = 0; m < setups.size(); ++m)
+      reps[m].push_back(Evaluate(cols, m, idx, setups[m], bins, /*want_band=*/true));
     out.fc_reps.push_back(ForceClosureTable(samples, idx));
   }
 
@@ -265,6 +283,20 @@ GroupOutput AnalyzeGroup(const std::string& name, const std::vector<AgreementSam
     a.roc_auc = MakeInterval(point[m].auc, auc_r, params.confidence);
     a.spearman = MakeInterval(point[m].spearman, sp_r, params.confidence);
     a.table = MakeTable(setups[m].threshold, point[m].table, tab_r, params.confidence);
+    const TableCounts& pt = point[m].table;
+    a.degenerate = a.n > 0 && (pt.tp + pt.fp == 0 || pt.fn + pt.tn == 0);
+    // The band: per grid point, the percentile interval of the resamples' TPR.
+    std::vector<std::vector<double>> grid(kRocBandPoints);
+    for (const auto& s : reps[m])
+      for (size_t k = 0; k < s.tpr_at_grid.size(); ++k) grid[k].push_back(s.tpr_at_grid[k]);
+    for (int k = 0; k < kRocBandPoints && !a.roc.empty(); ++k) {
+      const Interval i = MakeInterval(0.0, grid[k], params.confidence);
+      if (std::isnan(i.lo)) {
+        a.roc_band.clear();
+        break;
+      }
+      a.roc_band.push_back({GridFpr(k), i.lo, i.hi});
+    }
     // Reliability bins: edges from the full sample, rates re-estimated on each resample.
     std::vector<std::vector<double>> bin_values(bins);
     for (size_t k = 0; k < scores.size(); ++k) bin_values[BinOf(setups[m], scores[k])].push_back(scores[k]);
@@ -392,12 +424,23 @@ AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,
   std::vector<int> all(samples.size());
   std::iota(all.begin(), all.end(), 0);
   const Columns cols = MakeColumns(samples, metric_names);
-  std::map<std::string, std::vector<int>> groups;
-  for (size_t i = 0; i < samples.size(); ++i) groups[samples[i].group].push_back(static_cast<int>(i));
+  std::map<std::string, std::vector<int>> groups, grippers;
+  std::vector<int> force_closure;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    groups[samples[i].group].push_back(static_cast<int>(i));
+    if (!samples[i].gripper.empty()) grippers[samples[i].gripper].push_back(static_cast<int>(i));
+    if (samples[i].predicted_force_closure) force_closure.push_back(static_cast<int>(i));
+  }
   // Every group has its own generator (seeded by its name), so the work splits freely:
-  // job 0 is the whole sample, job k the k-th object; workers take jobs in turn.
+  // job 0 is the whole sample, then each object, then each gripper, then the force-closure
+  // subset; workers take jobs in turn. Grippers and the subset seed with a prefixed name so
+  // that an object and a gripper of the same name still draw different resamples.
+  const std::string kGripperSeed = "gripper:", kForceClosure = "force_closure";
   std::vector<std::pair<std::string, const std::vector<int>*>> jobs = {{"", &all}};
   for (const auto& [name, members] : groups) jobs.push_back({name, &members});
+  const size_t first_gripper = jobs.size();
+  for (const auto& [name, members] : grippers) jobs.push_back({kGripperSeed + name, &members});
+  jobs.push_back({kForceClosure, &force_closure});
   std::vector<GroupOutput> outputs(jobs.size());
   std::atomic<size_t> next{0};
   auto work = [&] {
@@ -411,7 +454,12 @@ AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,
   GroupOutput& overall = outputs[0];
   report.overall = overall.group;
   report.force_closure = MakeTable(0.0, overall.fc_point, overall.fc_reps, params.confidence);
-  for (size_t j = 1; j < outputs.size(); ++j) report.per_object.push_back(std::move(outputs[j].group));
+  for (size_t j = 1; j < first_gripper; ++j) report.per_object.push_back(std::move(outputs[j].group));
+  for (size_t j = first_gripper; j + 1 < outputs.size(); ++j) {
+    outputs[j].group.group = outputs[j].group.group.substr(kGripperSeed.size());
+    report.per_gripper.push_back(std::move(outputs[j].group));
+  }
+  report.force_closure_only = std::move(outputs.back().group);
 
   // Winner: highest defined AUC; ties broken by the order of metric_names.
   int best = -1, second = -1;
@@ -466,6 +514,9 @@ nlohmann::json ToJson(const MetricAgreement& m) {
   j["spearman_n"] = m.spearman_n;
   j["roc"] = nlohmann::json::array();
   for (const auto& p : m.roc) j["roc"].push_back({Num(p.fpr), Num(p.tpr)});
+  j["roc_band"] = nlohmann::json::array();
+  for (const auto& p : m.roc_band) j["roc_band"].push_back({Num(p.fpr), Num(p.tpr_lo), Num(p.tpr_hi)});
+  j["degenerate"] = m.degenerate;
   j["reliability"] = nlohmann::json::array();
   for (const auto& b : m.reliability)
     j["reliability"].push_back({{"metric_lo", Num(b.metric_lo)}, {"metric_hi", Num(b.metric_hi)},
@@ -487,6 +538,15 @@ nlohmann::json ToJson(const AgreementReport& r) {
   j["overall"] = ToJson(r.overall);
   j["per_object"] = nlohmann::json::array();
   for (const auto& g : r.per_object) j["per_object"].push_back(ToJson(g));
+  j["per_gripper"] = nlohmann::json::array();
+  for (const auto& g : r.per_gripper) {
+    nlohmann::json gj = ToJson(g);
+    gj.erase("object");
+    gj["gripper"] = g.group;
+    j["per_gripper"].push_back(gj);
+  }
+  j["force_closure_only"] = ToJson(r.force_closure_only);
+  j["force_closure_only"].erase("object");
   j["winner"] = r.winner;
   j["runner_up"] = r.runner_up;
   j["auc_margin"] = ToJson(r.auc_margin);

@@ -64,6 +64,7 @@ struct AgreementParams {
 // not invalid-start, no error) should be passed in.
 struct AgreementSample {
   std::string group;                      // object name (per-object tables)
+  std::string gripper;                    // gripper name (per-gripper tables); "" = none
   std::map<std::string, double> metrics;  // analytic metrics by name
   bool held_all = false;                  // held in every protocol
   double empirical_epsilon = -1;          // from the wrench protocol, < 0 when not measured
@@ -89,12 +90,26 @@ struct ConfusionTable {
   Interval negative_predictive; // P(not held | predicted negative)
 };
 
+// The bootstrap band of an ROC curve: at each false positive rate of a fixed grid, the
+// percentile interval of the true positive rate over the resamples (the curve's step value).
+struct RocBandPoint {
+  double fpr = 0;
+  double tpr_lo = 0;
+  double tpr_hi = 0;
+};
+constexpr int kRocBandPoints = 51;  // fpr 0, 0.02, ..., 1
+
 struct MetricAgreement {
   std::string metric;
   int n = 0;            // trials with this metric
   int held = 0;         // of which held in all protocols
   Interval roc_auc;
   std::vector<RocPoint> roc;
+  std::vector<RocBandPoint> roc_band;  // empty when too few resamples had both classes
+  // At its threshold the metric predicts the same class for every trial (the volume metric on
+  // a run where every grasp has volume > 0): its 2x2 table and accuracy say nothing about the
+  // metric and are not scored.
+  bool degenerate = false;
   Interval spearman;    // against empirical epsilon
   int spearman_n = 0;   // trials with an empirical epsilon
   std::vector<ReliabilityBin> reliability;
@@ -110,7 +125,11 @@ struct AgreementGroup {
 
 struct AgreementReport {
   AgreementGroup overall;
-  std::vector<AgreementGroup> per_object;  // sorted by group name
+  std::vector<AgreementGroup> per_object;   // sorted by group name
+  std::vector<AgreementGroup> per_gripper;  // sorted by gripper name; group = the gripper
+  // Only the trials the planner predicted force closure: does a metric still rank the grasps
+  // it calls good? group = "force_closure".
+  AgreementGroup force_closure_only;
   // The metric with the highest overall ROC-AUC, the runner-up, and the paired-bootstrap
   // interval of the AUC difference (winner minus runner-up).
   std::string winner;

@@ -83,6 +83,7 @@ AgreementReport AnalyzeRun(const RunResults& results, int threads) {
     if (!TrialCounts(t)) continue;
     AgreementSample s;
     s.group = t.object;
+    s.gripper = GripperStem(t.gripper);
     for (const auto& m : names) {
       double v;
       if (TrialMetric(t, m, &v)) s.metrics[m] = v;

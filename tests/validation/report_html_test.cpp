@@ -40,8 +40,30 @@ TEST(ReportHtml, SelfContainedAndNamesTheWinner) {
   o.out_dir = dir;
   ASSERT_TRUE(RunSuite(SyntheticSuite(), SyntheticPipeline({0, nullptr, true}), o).ok());
   const std::string html = ReadAll(dir + "/report.html");
-  EXPECT_NE(html.find("<svg"), std::string::npos);
-  EXPECT_NE(html.find("ROC curves"), std::string::npos);
+  // The plots are files beside the page (SVG shown, SVG and PDF at both paper widths, CSV).
+  EXPECT_NE(html.find("src=\"plots/roc_2col.svg\""), std::string::npos);
+  EXPECT_NE(html.find("alt=\"ROC curves\""), std::string::npos);
+  for (const char* f : {"plots/roc_1col.pdf", "plots/roc_2col.pdf", "plots/roc_1col.svg", "plots/roc.csv",
+                        "plots/reliability_epsilon_2col.svg"}) {
+    EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
+    EXPECT_NE(html.find(std::string("href=\"") + f + "\""), std::string::npos) << f;
+  }
+  // No figure from elsewhere without its source.
+  EXPECT_EQ(html.find("DexGraspBench"), std::string::npos);
+  // The table of contents reaches every section: each #anchor it links has its id.
+  const size_t nav = html.find("<nav"), nav_end = html.find("</nav>");
+  ASSERT_NE(nav, std::string::npos);
+  std::regex link("href=\"#([^\"]+)\"");
+  const std::string toc = html.substr(nav, nav_end - nav);
+  int sections = 0;
+  for (auto it = std::sregex_iterator(toc.begin(), toc.end(), link); it != std::sregex_iterator(); ++it, ++sections)
+    EXPECT_NE(html.find("id=\"" + (*it)[1].str() + "\""), std::string::npos) << (*it)[1].str();
+  EXPECT_GE(sections, 8);
+  // And every in-page link anywhere has its target.
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it)
+    EXPECT_NE(html.find("id=\"" + (*it)[1].str() + "\""), std::string::npos) << (*it)[1].str();
+  for (const char* section : {"Per gripper", "Disagreements", "predicted force closure only"})
+    EXPECT_NE(html.find(section), std::string::npos) << section;
   EXPECT_NE(html.find("predicts \"held in all protocols\" best"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
@@ -78,6 +100,12 @@ TEST(ReportHtml, LoadsInHeadlessChromiumWithoutConsoleErrors) {
   const auto sources = ImageSources(dumped);
   EXPECT_GT(sources.size(), 10u);
   for (const auto& s : sources) EXPECT_TRUE(fs::exists(fs::path(dir) / s)) << s;
+  // Every link to a file resolves too.
+  std::regex href("<a[^>]*\\shref=\"([^\"#][^\"]*)\"");
+  int files = 0;
+  for (auto it = std::sregex_iterator(dumped.begin(), dumped.end(), href); it != std::sregex_iterator(); ++it, ++files)
+    EXPECT_TRUE(fs::exists(fs::path(dir) / (*it)[1].str())) << (*it)[1].str();
+  EXPECT_GT(files, 10);
   fs::remove_all(dir);
 }
 

@@ -88,6 +88,7 @@ std::vector<AgreementSample> Synthetic(int n, uint64_t seed) {
   for (int i = 0; i < n; ++i) {
     AgreementSample s;
     s.group = i % 2 ? "mug" : "box";
+    s.gripper = i % 3 ? "jaw" : "franka";
     const double u = double(rng() >> 11) / double(1ull << 53);
     s.held_all = u > 0.5;
     s.metrics["good"] = u;                                  // perfectly ordered with the outcome
@@ -159,6 +160,63 @@ TEST(Agreement, UndefinedWithoutBothOutcomes) {
   const AgreementReport r = ComputeAgreement(samples, {"good"}, {});
   EXPECT_TRUE(std::isnan(r.overall.metrics[0].roc_auc.value));
   EXPECT_TRUE(r.winner.empty());
+}
+
+TEST(Agreement, RocBandBracketsTheCurveAndNarrowsWithMoreTrials) {
+  AgreementParams params;
+  params.bootstrap_samples = 300;
+  double width_small = 0, width_large = 0;
+  for (int n : {60, 600}) {
+    const AgreementReport r = ComputeAgreement(Synthetic(n, 5), {"noise"}, params);
+    const MetricAgreement& m = r.overall.metrics[0];
+    ASSERT_EQ(m.roc_band.size(), static_cast<size_t>(kRocBandPoints));
+    EXPECT_DOUBLE_EQ(m.roc_band.front().fpr, 0.0);
+    EXPECT_DOUBLE_EQ(m.roc_band.back().fpr, 1.0);
+    EXPECT_DOUBLE_EQ(m.roc_band.back().tpr_lo, 1.0);  // every resampled curve ends at (1, 1)
+    double width = 0;
+    for (const auto& b : m.roc_band) {
+      EXPECT_LE(b.tpr_lo, b.tpr_hi);
+      width += b.tpr_hi - b.tpr_lo;
+    }
+    // The point curve's step value at fpr 0.5 lies inside the band there.
+    double tpr_half = 0;
+    for (const auto& p : m.roc)
+      if (p.fpr <= 0.5) tpr_half = p.tpr;
+    const auto& mid = m.roc_band[kRocBandPoints / 2];
+    EXPECT_GE(tpr_half, mid.tpr_lo - 1e-12);
+    EXPECT_LE(tpr_half, mid.tpr_hi + 1e-12);
+    (n == 60 ? width_small : width_large) = width;
+  }
+  // The interval shrinks like 1/sqrt(n): ten times the trials, about a third of the width.
+  EXPECT_LT(width_large, 0.5 * width_small);
+}
+
+TEST(Agreement, PerGripperForceClosureOnlyAndDegenerateMetrics) {
+  auto samples = Synthetic(200, 4);
+  for (auto& s : samples) s.metrics["always"] = 1.0 + s.metrics["noise"];  // > 0 for every trial
+  AgreementParams params;
+  params.bootstrap_samples = 100;
+  const AgreementReport r = ComputeAgreement(samples, {"good", "always"}, params);
+  ASSERT_EQ(r.per_gripper.size(), 2u);
+  EXPECT_EQ(r.per_gripper[0].group, "franka");
+  EXPECT_EQ(r.per_gripper[1].group, "jaw");
+  EXPECT_EQ(r.per_gripper[0].n + r.per_gripper[1].n, 200);
+  int fc = 0;
+  for (const auto& s : samples) fc += s.predicted_force_closure;
+  EXPECT_EQ(r.force_closure_only.n, fc);
+  // Held needs u > 0.5 and force closure u > 0.3: among the predicted, "good" still ranks perfectly.
+  EXPECT_NEAR(r.force_closure_only.metrics[0].roc_auc.value, 1.0, kExact);
+  // "always" uses the median threshold, so it is not degenerate; one that is > 0 everywhere
+  // with a zero threshold (volume) is.
+  EXPECT_FALSE(r.overall.metrics[1].degenerate);
+  for (auto& s : samples) s.metrics["volume"] = s.metrics["always"];
+  const AgreementReport v = ComputeAgreement(samples, {"volume"}, params);
+  EXPECT_TRUE(v.overall.metrics[0].degenerate);
+  EXPECT_EQ(v.overall.metrics[0].table.rejected_held + v.overall.metrics[0].table.rejected_not_held, 0);
+  const auto j = ToJson(v);
+  EXPECT_TRUE(j["overall"]["metrics"][0]["degenerate"].get<bool>());
+  EXPECT_EQ(j["per_gripper"][0]["gripper"], "franka");
+  EXPECT_EQ(j["force_closure_only"]["n"], fc);
 }
 
 }  // namespace
