@@ -51,8 +51,6 @@ Error WrongType(const std::string& where, const std::string& problem) {
 
 }  // namespace
 
-std::string GripperStem(const std::string& g) { return fs::path(g).stem().string(); }
-
 nlohmann::json ToJson(const UnitResult& u) {
   return {{"index", u.index},
           {"key", u.key},

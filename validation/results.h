@@ -73,8 +73,5 @@ Expected<RunTiming> RunTimingFromJson(const nlohmann::json& j, const std::string
 // (same object, gripper, grasp id), keeping the first.
 void NormalizeResults(RunResults* results);
 
-// The stem of a gripper path or name ("grippers/parallel_jaw.urdf" -> "parallel_jaw"): how
-// trials and units name their gripper.
-std::string GripperStem(const std::string& gripper);
 
 }  // namespace graspcheck

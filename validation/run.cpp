@@ -130,6 +130,15 @@ class SuiteRun {
   void Schedule(const Prior& prior);
   void Work(int worker_index);
   Expected<RunResults> Report();
+  // Calls options.progress every progress_period until StopProgress, then once more.
+  void ReportProgress();
+  void StopProgress() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_progress_ = true;
+    }
+    cv_.notify_all();
+  }
 
  private:
   std::string UnitDir(const SuiteUnit& u) const { return (fs::path("units") / u.key).string(); }
@@ -150,10 +159,7 @@ class SuiteRun {
   void TaskDone(size_t i) {
     if (--pending_[i] == 0) finish_queue_.push_back({TaskKind::kFinish, i, -1});
   }
-  ProgressState Snapshot(const std::string& current) const;
-  void Progress(const std::string& current) {
-    if (options_.progress) options_.progress(Snapshot(current));
-  }
+  ProgressState Snapshot() const;  // under the lock
   std::vector<TrialRecord> WantedTrials();
 
   const Suite& suite_;
@@ -185,11 +191,19 @@ class SuiteRun {
   int trials_done_ = 0;     // this session's new trials plus resumed ones
   int trials_planned_ = 0;  // trial count of planned units
   int units_planned_ = 0;
+  // For progress: the unit a worker started last and its stage, units being planned, and
+  // the measured costs of this session's plans and trials (the ETA).
+  std::string active_object_, active_gripper_;
+  const char* active_stage_ = "";
+  int units_planning_ = 0;
+  double plan_cost_sum_ = 0, trial_cost_sum_ = 0;
+  int plan_cost_n_ = 0, trial_cost_n_ = 0;
+  bool stop_progress_ = false;
   Status io_status_ = Ok{};
   std::vector<TraceEvent> trace_;
 };
 
-ProgressState SuiteRun::Snapshot(const std::string& current) const {
+ProgressState SuiteRun::Snapshot() const {
   ProgressState s;
   s.units_done = units_done_;
   s.units_total = static_cast<int>(units_.size());
@@ -200,8 +214,28 @@ ProgressState SuiteRun::Snapshot(const std::string& current) const {
   s.trials_total = trials_planned_ + static_cast<int>(unplanned * per_unit + 0.5);
   s.trials_estimated = unplanned > 0;
   s.elapsed_seconds = Seconds(start_, Clock::now());
-  s.current = current;
+  s.object = active_object_;
+  s.gripper = active_gripper_;
+  s.stage = active_stage_;
+  s.units_planning = units_planning_;
+  s.eta_seconds = EstimateSecondsLeft(unplanned, plan_cost_n_ ? plan_cost_sum_ / plan_cost_n_ : -1,
+                                      std::max(0, s.trials_total - s.trials_done),
+                                      trial_cost_n_ ? trial_cost_sum_ / trial_cost_n_ : -1, options_.jobs);
   return s;
+}
+
+void SuiteRun::ReportProgress() {
+  if (!options_.progress) return;
+  const auto period = std::chrono::duration<double>(std::max(0.01, options_.progress_period));
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    const bool stop = cv_.wait_for(lock, period, [&] { return stop_progress_; });
+    const ProgressState s = Snapshot();
+    lock.unlock();
+    options_.progress(s);  // outside the lock: printing never holds up a worker
+    if (stop) return;
+    lock.lock();
+  }
 }
 
 bool SuiteRun::PopTask(Task* t) {
@@ -307,6 +341,9 @@ void SuiteRun::RunPlan(size_t i) {
   grasp_ids_[i] = p->grasp_ids;
   replanned_[i] = true;
   ++units_planned_;
+  --units_planning_;
+  plan_cost_sum_ += p->info.plan_seconds;
+  ++plan_cost_n_;
   trials_planned_ += static_cast<int>(p->grasp_ids.size());
   pending_[i] = 1;  // released below, once every task of the unit is queued
   if (p->info.ok && pipeline_.figures) {
@@ -323,7 +360,6 @@ void SuiteRun::RunPlan(size_t i) {
       ++pending_[i];
     }
   TaskDone(i);
-  Progress(u.key);
 }
 
 void SuiteRun::RunFigures(size_t i) {
@@ -363,10 +399,11 @@ void SuiteRun::RunTrial(size_t i, int gid) {
   const Status s = AppendTrial(trials_path_, rec);
   std::lock_guard<std::mutex> lock(mutex_);
   Record(s);
+  trial_cost_sum_ += rec.wall_time;
+  ++trial_cost_n_;
   unit_trials_[i].push_back(std::move(rec));
   ++trials_done_;
   TaskDone(i);
-  Progress(u.key);
 }
 
 void SuiteRun::RunFinish(size_t i) {
@@ -407,7 +444,6 @@ void SuiteRun::RunFinish(size_t i) {
   results_[i] = info;
   planned_[i].reset();  // the unit's state (meshes, Bullet worlds, frames) is no longer needed
   ++units_done_;
-  Progress(u.key);
 }
 
 void SuiteRun::RunTask(const Task& t) {
@@ -428,6 +464,12 @@ void SuiteRun::Work(int worker_index) {
     Task t;
     if (PopTask(&t)) {
       ++busy_;
+      active_object_ = units_[t.unit].object.name;
+      active_gripper_ = GripperStem(units_[t.unit].gripper);
+      active_stage_ = t.kind == TaskKind::kPlan    ? "planning"
+                      : t.kind == TaskKind::kTrial ? "simulating"
+                                                   : "rendering";
+      if (t.kind == TaskKind::kPlan) ++units_planning_;
       lock.unlock();
       const TaskTimer timer;
       RunTask(t);
@@ -569,10 +611,13 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   if (auto s = MakeDirectories((fs::path(options.out_dir) / "units").string()); !s) return s.error();
   SuiteRun run(suite, pipeline, options, folder->get());
   run.Schedule(*prior);
+  std::thread progress([&run] { run.ReportProgress(); });
   std::vector<std::thread> threads;
   for (int k = 1; k < options.jobs; ++k) threads.emplace_back([&run, k] { run.Work(k); });
   run.Work(0);
   for (auto& t : threads) t.join();
+  run.StopProgress();
+  progress.join();
   return run.Report();
 }
 

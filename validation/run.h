@@ -68,7 +68,11 @@ struct RunOptions {
   // validation/results_folder.h) are removed when the run is finished (kFinished) or in any
   // case (kAny); kNever refuses the folder.
   enum class Replace { kNever, kFinished, kAny } replace = Replace::kNever;
-  std::function<void(const ProgressState&)> progress;  // called from workers, serialised
+  // Called every progress_period seconds of wall time while the run works (from a thread of
+  // its own, never two calls at once), and once more when it ends: time-based, so a long
+  // planning step still reports. ProgressState says what each stage is doing.
+  std::function<void(const ProgressState&)> progress;
+  double progress_period = 1.0;  // s
   // When set, the schedule (every plan, trial, figure and finish task with its worker, wall
   // and thread-CPU time) is written there as Chrome trace-event JSON (chrome://tracing,
   // ui.perfetto.dev): where the time goes with several jobs.

@@ -321,6 +321,14 @@ nlohmann::json ToJson(const Suite& s) {
   return j;
 }
 
+std::string GripperStem(const std::string& g) {
+  std::string stem = fs::path(g).stem().string();
+  constexpr const char* kProfile = ".profile";
+  const size_t n = std::char_traits<char>::length(kProfile);
+  if (stem.size() > n && stem.compare(stem.size() - n, n, kProfile) == 0) stem.resize(stem.size() - n);
+  return stem;
+}
+
 std::vector<SuiteUnit> SuiteUnits(const Suite& suite) {
   std::vector<SuiteUnit> units;
   for (const auto& o : suite.objects)
@@ -329,7 +337,7 @@ std::vector<SuiteUnit> SuiteUnits(const Suite& suite) {
       u.index = static_cast<int>(units.size());
       u.object = o;
       u.gripper = g;
-      u.key = SafeName(o.name) + "__" + SafeName(fs::path(g).stem().string());
+      u.key = SafeName(o.name) + "__" + SafeName(GripperStem(g));
       // Seed from the key alone: a unit gives the same trials in any shard or order.
       u.seed = suite.seed ^ HashString64(u.key);
       units.push_back(u);

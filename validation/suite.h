@@ -92,6 +92,12 @@ nlohmann::json ToJson(const Suite& suite);
 // (its recorded "source", itself relative to asset_dir when "source_root" is "assets").
 std::string RecordedSuiteFolder(const nlohmann::json& recorded_suite, const std::string& asset_dir);
 
+// The one name of a gripper, from its suite entry (a bundled name or a path): the file name
+// without folders and without its extension, where a profile's ".profile.json" counts as one
+// ("grippers/parallel_jaw.urdf" -> "parallel_jaw", "my_franka.profile.json" -> "my_franka").
+// Trials, units, unit keys, trials.csv, summary.json and the report all name a gripper by it.
+std::string GripperStem(const std::string& gripper);
+
 // Every unit in order; then the ones of a shard: unit i belongs to shard i mod N.
 std::vector<SuiteUnit> SuiteUnits(const Suite& suite);
 std::vector<SuiteUnit> ShardUnits(const std::vector<SuiteUnit>& units, const Shard& shard);

@@ -129,3 +129,25 @@ TEST(Suite, UnitSeedsDependOnTheKeyNotTheOrder) {
 
 }  // namespace
 }  // namespace graspcheck
+
+namespace graspcheck {
+namespace {
+
+TEST(GripperStem, OneNameForAGripperHoweverTheSuiteNamesIt) {
+  EXPECT_EQ(GripperStem("parallel_jaw"), "parallel_jaw");
+  EXPECT_EQ(GripperStem("grippers/parallel_jaw.urdf"), "parallel_jaw");
+  EXPECT_EQ(GripperStem("/home/me/my_franka.profile.json"), "my_franka");
+  EXPECT_EQ(GripperStem("my_franka.json"), "my_franka");
+  EXPECT_EQ(GripperStem(".profile.json"), ".profile") << "a name that is only the suffix keeps it";
+  // The unit key uses the same name, so that the folder, the CSV and the report agree.
+  Suite s;
+  s.objects.resize(1);
+  s.objects[0].name = "mug";
+  s.grippers = {"/home/me/my_franka.profile.json"};
+  const auto units = SuiteUnits(s);
+  ASSERT_EQ(units.size(), 1u);
+  EXPECT_EQ(units[0].key, "mug__my_franka");
+}
+
+}  // namespace
+}  // namespace graspcheck

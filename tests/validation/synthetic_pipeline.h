@@ -34,6 +34,7 @@ struct SyntheticOptions {
   bool images = false;
   std::atomic<int>* planned = nullptr;    // counts plan calls
   std::atomic<int>* reloaded = nullptr;   // counts plans reloaded by load_plan
+  int plan_sleep_ms = 0;            // per plan: a long planning step
 };
 
 // The synthetic plan of a unit (what plan computes and load_plan reads back).
@@ -53,6 +54,7 @@ inline Pipeline SyntheticPipeline(SyntheticOptions opt = {}) {
   p.plan = [opt](const Suite& suite, const SuiteUnit& u, const std::string& out,
                  const std::string& unit_dir) -> Expected<PlannedUnit> {
     if (opt.planned) ++*opt.planned;
+    if (opt.plan_sleep_ms) std::this_thread::sleep_for(std::chrono::milliseconds(opt.plan_sleep_ms));
     if (u.object.name == "bad_mesh") return MakeError(ErrorCode::kEmptyMesh, "synthetic: no triangles");
     std::filesystem::create_directories(std::filesystem::path(out) / unit_dir);
     WriteFileAtomic((std::filesystem::path(out) / unit_dir / "planned.txt").string(), u.key);
