@@ -315,10 +315,12 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
   const int n = std::max(0, params.candidates);
   std::vector<Evaluation> evals(n);
   std::atomic<int> next{0};
+  if (params.progress) params.progress->generated += n;
   auto worker = [&]() {
     for (int i = next++; i < n; i = next++) {
       evals[i] = EvaluateCandidate(problem, target_bvh, target_mass, extent, sampling, params, quality, target_mesh,
                                    target.component, i);
+      if (params.progress) ++params.progress->screened;
     }
   };
   const int threads = std::max(1, std::min(params.threads, std::max(1, n)));

@@ -2,6 +2,7 @@
 // contacts by closing the gripper's geometry, filters cheapest first, quality, ranking.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -31,6 +32,14 @@ inline QualityParams DefaultPlanQuality() {
   return q;
 }
 
+// Counters another thread may read while a plan runs, for progress displays: candidate frames
+// generated so far (every target of a decomposition loop adds its own) and those screened.
+// Counting only: no result depends on them.
+struct PlanProgress {
+  std::atomic<long> generated{0};
+  std::atomic<long> screened{0};
+};
+
 struct PlanParams {
   int candidates = static_cast<int>(settings::kCandidates.default_value);  // frames generated per target
   uint64_t seed = static_cast<uint64_t>(settings::kSeed.default_value);
@@ -48,6 +57,7 @@ struct PlanParams {
   std::string ranking_metric = "epsilon";  // epsilon, epsilon_inf, volume, sigma_min, facet_centrality
   double approach_clearance = 1e-3;  // m, the open hand stops this short of touching the object
   bool compute_volume = false;    // 6-D hull volume (full qhull, ~1-16 ms) for candidates that reach quality
+  PlanProgress* progress = nullptr;  // optional counters, updated as candidates are screened
 };
 
 // The seed paper's setting (section 4, frames "semi-randomly around the inertial frames"):

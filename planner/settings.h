@@ -82,7 +82,7 @@ inline constexpr IntSetting kImageWidth{"image_width", 320, 16, 4096, "px", "sna
 inline constexpr IntSetting kImageHeight{"image_height", 240, 16, 4096, "px", "snapshot height"};
 inline constexpr IntSetting kBootstrapSamples{"bootstrap_samples", 1000, 0, 100000, "", "statistics: resamples per interval"};
 inline constexpr IntSetting kReliabilityBins{"reliability_bins", 5, 1, 1000, "", "statistics: calibration bins"};
-inline constexpr RealSetting kProgressPeriod{"progress_period", 10.0, 0.0, true, 86400.0, "s", "run --progress lines: seconds between lines"};
+inline constexpr RealSetting kProgressPeriod{"progress_period", 10.0, 0.0, true, 86400.0, "s", "run --progress plain: seconds between lines"};
 // Figures.
 inline constexpr IntSetting kWidth{"width", 1200, 1, 1048576, "px", "figure width (and the pixel budget below)"};
 inline constexpr IntSetting kHeight{"height", 900, 1, 1048576, "px", "figure height (and the pixel budget below)"};

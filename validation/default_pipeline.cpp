@@ -256,7 +256,7 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
 }
 
 Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const std::string& out_dir,
-                                const std::string& unit_dir) {
+                                const std::string& unit_dir, PlanProgress* progress) {
   const auto t_start = Clock::now();
   auto problem = LoadUnitProblem(unit);
   if (!problem) return problem.error();
@@ -265,6 +265,7 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
   params.candidates = suite.candidates;
   params.seed = unit.seed;
   params.threads = 1;  // the harness parallelises across units and trials
+  params.progress = progress;
   if (suite.planner.contains("mu")) params.quality.mu = suite.planner["mu"].get<double>();
   if (suite.planner.contains("edges")) params.quality.edges = suite.planner["edges"].get<int>();
   PlanLoopParams loop;

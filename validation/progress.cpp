@@ -1,8 +1,12 @@
 #include "validation/progress.h"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace graspcheck {
 
@@ -15,6 +19,16 @@ double ProgressEta(const ProgressState& s) {
   const double rate = ProgressRate(s);
   if (rate <= 0 || s.trials_total <= 0) return -1;
   return std::max(0, s.trials_total - s.trials_done) / rate;
+}
+
+int TerminalColumns(int fd) {
+  struct winsize w {};
+  if (ioctl(fd, TIOCGWINSZ, &w) == 0 && w.ws_col > 0) return w.ws_col;
+  if (const char* c = std::getenv("COLUMNS")) {
+    const int n = std::atoi(c);
+    if (n > 0) return n;
+  }
+  return 80;
 }
 
 std::string FormatDuration(double seconds) {

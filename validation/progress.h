@@ -45,6 +45,9 @@ std::string FormatProgressBar(const ProgressState& s, int width);
 // x jaw planning (120/400 candidates)", for logs (one line, however long).
 std::string FormatProgressLine(const ProgressState& s);
 
+// The width of the terminal on file descriptor fd (TIOCGWINSZ), else $COLUMNS, else 80.
+int TerminalColumns(int fd);
+
 // "1:05" style durations.
 std::string FormatDuration(double seconds);
 

@@ -143,7 +143,7 @@ class SuiteRun {
  private:
   std::string UnitDir(const SuiteUnit& u) const { return (fs::path("units") / u.key).string(); }
   std::string FiguresJson(const SuiteUnit& u) const { return (fs::path(out_) / UnitDir(u) / "figures.json").string(); }
-  Expected<PlannedUnit> PlanOrReload(const SuiteUnit& u);
+  Expected<PlannedUnit> PlanOrReload(size_t i);
   void RunPlan(size_t i);
   void RunFigures(size_t i);
   void RunTrial(size_t i, int gid);
@@ -196,6 +196,8 @@ class SuiteRun {
   std::string active_object_, active_gripper_;
   const char* active_stage_ = "";
   int units_planning_ = 0;
+  std::vector<char> planning_;                                // per unit: being planned now
+  std::vector<std::unique_ptr<PlanProgress>> plan_progress_;  // per unit; read without the lock
   double plan_cost_sum_ = 0, trial_cost_sum_ = 0;
   int plan_cost_n_ = 0, trial_cost_n_ = 0;
   bool stop_progress_ = false;
@@ -218,6 +220,11 @@ ProgressState SuiteRun::Snapshot() const {
   s.gripper = active_gripper_;
   s.stage = active_stage_;
   s.units_planning = units_planning_;
+  for (size_t k = 0; k < planning_.size(); ++k)
+    if (planning_[k]) {
+      s.candidates_screened += plan_progress_[k]->screened;
+      s.candidates_total += plan_progress_[k]->generated;
+    }
   s.eta_seconds = EstimateSecondsLeft(unplanned, plan_cost_n_ ? plan_cost_sum_ / plan_cost_n_ : -1,
                                       std::max(0, s.trials_total - s.trials_done),
                                       trial_cost_n_ ? trial_cost_sum_ / trial_cost_n_ : -1, options_.jobs);
@@ -259,6 +266,9 @@ void SuiteRun::Schedule(const Prior& prior) {
   units_ = ShardUnits(SuiteUnits(suite_), options_.shard);
   const size_t n = units_.size();
   planned_.resize(n);
+  plan_progress_.clear();
+  for (size_t k = 0; k < n; ++k) plan_progress_.push_back(std::make_unique<PlanProgress>());
+  planning_.assign(n, 0);
   pending_.assign(n, 0);
   figure_info_.resize(n);
   grasp_ids_.resize(n);
@@ -288,7 +298,8 @@ void SuiteRun::Schedule(const Prior& prior) {
   for (size_t i : to_plan) plan_queue_.push_back({TaskKind::kPlan, i, -1});
 }
 
-Expected<PlannedUnit> SuiteRun::PlanOrReload(const SuiteUnit& u) {
+Expected<PlannedUnit> SuiteRun::PlanOrReload(size_t i) {
+  const SuiteUnit& u = units_[i];
   if (options_.resume && pipeline_.load_plan) {
     try {
       auto planned = pipeline_.load_plan(suite_, u, out_, UnitDir(u));
@@ -298,7 +309,7 @@ Expected<PlannedUnit> SuiteRun::PlanOrReload(const SuiteUnit& u) {
     }
   }
   try {
-    return pipeline_.plan(suite_, u, out_, UnitDir(u));
+    return pipeline_.plan(suite_, u, out_, UnitDir(u), plan_progress_[i].get());
   } catch (const std::exception& e) {
     return MakeError(ErrorCode::kInternal, std::string("planning crashed: ") + e.what());
   }
@@ -311,7 +322,7 @@ void SuiteRun::RunPlan(size_t i) {
   std::error_code ec;
   Status claimed = fs::exists(fs::path(out_) / UnitDir(u), ec) ? Status(Ok{}) : folder_->ClaimFolder(UnitDir(u), true);
   Expected<PlannedUnit> planned =
-      claimed ? PlanOrReload(u) : Expected<PlannedUnit>(MakeError(ErrorCode::kIoError, claimed.error().message));
+      claimed ? PlanOrReload(i) : Expected<PlannedUnit>(MakeError(ErrorCode::kIoError, claimed.error().message));
   auto p = std::make_shared<PlannedUnit>();
   if (planned) {
     *p = std::move(*planned);
@@ -342,6 +353,7 @@ void SuiteRun::RunPlan(size_t i) {
   replanned_[i] = true;
   ++units_planned_;
   --units_planning_;
+  planning_[i] = 0;
   plan_cost_sum_ += p->info.plan_seconds;
   ++plan_cost_n_;
   trials_planned_ += static_cast<int>(p->grasp_ids.size());
@@ -469,7 +481,10 @@ void SuiteRun::Work(int worker_index) {
       active_stage_ = t.kind == TaskKind::kPlan    ? "planning"
                       : t.kind == TaskKind::kTrial ? "simulating"
                                                    : "rendering";
-      if (t.kind == TaskKind::kPlan) ++units_planning_;
+      if (t.kind == TaskKind::kPlan) {
+        ++units_planning_;
+        planning_[t.unit] = 1;
+      }
       lock.unlock();
       const TaskTimer timer;
       RunTask(t);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/error.h"
+#include "planner/plan.h"
 #include "sim/trial.h"
 #include "validation/progress.h"
 #include "validation/results.h"
@@ -32,9 +33,10 @@ struct PlannedUnit {
 //  - simulate: one trial; problems go into TrialRecord::error, never an exception.
 //  - render: figures and contact sheet for a finished unit (paths into UnitResult).
 // `unit_dir` is relative to the results folder (units/<key>), `out_dir` the folder itself.
+// plan's `progress` (never null) counts the candidates it screens, for the progress display.
 struct Pipeline {
   std::function<Expected<PlannedUnit>(const Suite&, const SuiteUnit&, const std::string& out_dir,
-                                      const std::string& unit_dir)>
+                                      const std::string& unit_dir, PlanProgress* progress)>
       plan;
   std::function<TrialRecord(const Suite&, const SuiteUnit&, const PlannedUnit&, int grasp_id,
                             const std::string& out_dir, const std::string& unit_dir)>

@@ -55,7 +55,8 @@ void BM_HarnessOverheadPerTrial(benchmark::State& state) {
   suite.grippers = {"g"};
   suite.bootstrap_samples = 0;
   Pipeline p;
-  p.plan = [](const Suite&, const SuiteUnit&, const std::string&, const std::string&) -> Expected<PlannedUnit> {
+  p.plan = [](const Suite&, const SuiteUnit&, const std::string&, const std::string&,
+              PlanProgress*) -> Expected<PlannedUnit> {
     PlannedUnit u;
     for (int k = 0; k < 20; ++k) u.grasp_ids.push_back(k);
     return u;

@@ -81,13 +81,19 @@ TEST(RunProgress, TimeBasedDuringALongPlanningStep) {
   auto r = RunSuite(suite, SyntheticPipeline(opt), o);
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   int while_planning = 0;
+  long last_screened = 0;
   for (const auto& s : seen)
     if (s.stage == std::string("planning") && s.units_planning == 1) {
       ++while_planning;
       EXPECT_EQ(s.object, "box");
       EXPECT_EQ(s.gripper, "parallel_jaw");
       EXPECT_LT(s.eta_seconds, 0) << "nothing measured while the first plan runs";
+      // The planner's own count of candidates screened, rising while it works.
+      EXPECT_EQ(s.candidates_total, suite.candidates);
+      EXPECT_GE(s.candidates_screened, last_screened);
+      last_screened = s.candidates_screened;
     }
+  EXPECT_GT(last_screened, 0);
   // 1.5 s of planning at 0.1 s: about 15 reports; a loaded machine may lose a few.
   EXPECT_GE(while_planning, 5);
   ASSERT_FALSE(seen.empty());

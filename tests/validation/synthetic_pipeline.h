@@ -51,10 +51,16 @@ inline Pipeline SyntheticPipeline(SyntheticOptions opt = {}) {
   Pipeline p;
   p.description = "synthetic (tests only)";
   // The plan leaves a marker, as the real one leaves planned.json; load_plan finds it.
-  p.plan = [opt](const Suite& suite, const SuiteUnit& u, const std::string& out,
-                 const std::string& unit_dir) -> Expected<PlannedUnit> {
+  p.plan = [opt](const Suite& suite, const SuiteUnit& u, const std::string& out, const std::string& unit_dir,
+                 PlanProgress* progress) -> Expected<PlannedUnit> {
     if (opt.planned) ++*opt.planned;
-    if (opt.plan_sleep_ms) std::this_thread::sleep_for(std::chrono::milliseconds(opt.plan_sleep_ms));
+    if (opt.plan_sleep_ms) {  // screens suite.candidates frames over plan_sleep_ms
+      progress->generated += suite.candidates;
+      for (int c = 0; c < suite.candidates; ++c) {
+        std::this_thread::sleep_for(std::chrono::microseconds(1000 * opt.plan_sleep_ms / std::max(1, suite.candidates)));
+        ++progress->screened;
+      }
+    }
     if (u.object.name == "bad_mesh") return MakeError(ErrorCode::kEmptyMesh, "synthetic: no triangles");
     std::filesystem::create_directories(std::filesystem::path(out) / unit_dir);
     WriteFileAtomic((std::filesystem::path(out) / unit_dir / "planned.txt").string(), u.key);

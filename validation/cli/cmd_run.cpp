@@ -43,7 +43,10 @@ int RunRun(const std::vector<std::string>& argv) {
   p.Text("--shard", &shard, "run only the K-th of N parts (0-based); combine with `graspcheck merge`", "K/N");
   p.Text("--resume", &resume_dir, "finish an interrupted run in DIR without redoing finished trials", "DIR");
   p.Flag("--overwrite", &overwrite, "replace an unfinished run in --out instead of refusing");
-  p.Text("--progress", &mode, "bar (default on a terminal), lines (default otherwise) or none", "bar|lines|none");
+  p.Text("--progress", &mode,
+         "bar (default on a terminal: redrawn every second, as wide as the terminal), plain (default otherwise: "
+         "a line every --progress-period seconds) or none",
+         "bar|plain|none");
   p.Real("--progress-period", settings::kProgressPeriod, &period);
   p.Flag("--strict", &strict, "exit 1 when an object failed (bad mesh, no grasp, simulation blow-up)");
   p.Text("--trace", &trace, "write the schedule as Chrome trace-event JSON", "FILE");
@@ -57,9 +60,10 @@ int RunRun(const std::vector<std::string>& argv) {
     std::printf("run: rewrote the report of %s (%zu trials)\n", report_only.c_str(), r->trials.size());
     return kExitOk;
   }
-  if (mode.empty()) mode = isatty(fileno(stderr)) ? "bar" : "lines";
-  if (mode != "bar" && mode != "lines" && mode != "none")
-    return Fail(kExitUsage, "bad_value: --progress must be bar, lines or none, got '" + mode + "'");
+  if (mode.empty()) mode = isatty(fileno(stderr)) ? "bar" : "plain";
+  if (mode == "lines") mode = "plain";  // the name before 0.1.0+
+  if (mode != "bar" && mode != "plain" && mode != "none")
+    return Fail(kExitUsage, "bad_value: --progress must be bar, plain or none, got '" + mode + "'");
 
   RunOptions options;
   options.jobs = jobs;
@@ -113,26 +117,21 @@ int RunRun(const std::vector<std::string>& argv) {
   auto pipeline = MakeDefaultPipeline();
   if (!pipeline) return Fail(kExitFailure, pipeline.error().ToString());
 
-  std::mutex print_mutex;
-  auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  // The run reports on a clock of its own (every second for the bar, every --progress-period
+  // seconds for plain lines), also while a long planning step runs; this only prints.
   if (mode != "none") {
-    options.progress = [&](const ProgressState& s) {
-      std::lock_guard<std::mutex> lock(print_mutex);
-      const auto now = std::chrono::steady_clock::now();
-      const double since = std::chrono::duration<double>(now - last_print).count();
-      const bool final = s.units_done == s.units_total;
-      // The bar redraws at most 5 times a second; lines every `period` seconds.
-      if (mode == "bar" && (since >= 0.2 || final)) {
-        std::fprintf(stderr, "\r%s\x1b[K", FormatProgressBar(s, 100).c_str());
+    options.progress_period = mode == "bar" ? 1.0 : period;
+    options.progress = [mode](const ProgressState& s) {
+      if (mode == "bar") {
+        std::fprintf(stderr, "\r%s\x1b[K", FormatProgressBar(s, TerminalColumns(fileno(stderr))).c_str());
         std::fflush(stderr);
-        last_print = now;
-      } else if (mode == "lines" && (since >= period || final)) {
+      } else {
         std::fprintf(stderr, "%s\n", FormatProgressLine(s).c_str());
-        last_print = now;
+        std::fflush(stderr);
       }
     };
   }
-  std::fprintf(stderr, "run: suite '%s', %zu objects x %zu grippers, shard %d/%d, %d job(s) -> %s\n",
+  std::fprintf(stderr, "run: suite '%s', %zu objects x %zu grippers, shard %d/%d, %d job(s)\nrun: into %s\n",
                suite.name.c_str(), suite.objects.size(), suite.grippers.size(), options.shard.index,
                options.shard.count, options.jobs, options.out_dir.c_str());
   auto r = RunSuite(suite, *pipeline, options);
@@ -157,10 +156,10 @@ int RunRun(const std::vector<std::string>& argv) {
       if (m.metric == a.winner)
         std::printf("run: best metric %s, ROC-AUC %.3f [%.3f, %.3f]", m.metric.c_str(), m.roc_auc.value, m.roc_auc.lo,
                     m.roc_auc.hi);
-    if (!a.runner_up.empty())
-      std::printf(", ahead of %s by %.3f [%.3f, %.3f]", a.runner_up.c_str(), a.auc_margin.value, a.auc_margin.lo,
-                  a.auc_margin.hi);
     std::printf("\n");
+    if (!a.runner_up.empty())
+      std::printf("run: ahead of %s by %.3f [%.3f, %.3f]\n", a.runner_up.c_str(), a.auc_margin.value, a.auc_margin.lo,
+                  a.auc_margin.hi);
   }
   std::printf("run: report %s\n", (fs::path(options.out_dir) / "report.html").string().c_str());
   return failed > 0 && strict ? kExitFailure : kExitOk;
