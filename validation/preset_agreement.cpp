@@ -213,7 +213,8 @@ std::string PresetAgreementHtml(const nlohmann::json& a) {
   if (!a.is_object() || !a.contains("presets")) return "";
   const auto names = a.at("presets").get<std::vector<std::string>>();
   std::ostringstream h;
-  h << "<h2>Protocol presets: agreement between the field's success rules</h2>\n"
+  h << "<h2 id=\"presets\">Protocol presets: agreement between the field's success rules <a class=\"top\" "
+       "href=\"#contents\">&uarr;</a></h2>\n"
     << "<p>The same grasps judged by each preset's own rule (docs/protocols.md; every preset runs on Bullet, not on "
        "its original engine). Cells: raw agreement / Cohen's &kappa; with 95 % bootstrap intervals, on the trials "
        "both presets judged. &kappa; range: "

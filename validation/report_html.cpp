@@ -187,7 +187,8 @@ std::string HtmlEscape(const std::string& in) {
 std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std::string& dir) {
   const std::vector<ReportPlot> plots = ReportPlots(r, a);
   // Sections in page order; the table of contents lists each, and each has its anchor.
-  const std::vector<std::pair<const char*, const char*>> sections = {
+  const nlohmann::json presets = PresetAgreement(r.trials, PresetAgreementParams(r.suite));
+  std::vector<std::pair<const char*, const char*>> sections = {
       {"summary", "Summary"},
       {"force-closure", "Force closure predicted vs simulated"},
       {"metrics", "Metric agreement"},
@@ -197,9 +198,13 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
       {"gallery", "Disagreements"},
       {"throughput", "Throughput"},
       {"reproduce", "Reproduce"}};
-  auto heading = [&](size_t k) {
-    return std::string("<h2 id=\"") + sections[k].first + "\">" + sections[k].second +
-           " <a class=\"top\" href=\"#contents\">&uarr;</a></h2>\n";
+  // The presets' section (PresetAgreementHtml, id "presets") only when trials carry presets.
+  if (!presets.empty()) sections.insert(sections.begin() + 5, {"presets", "Protocol presets"});
+  auto heading = [&](const std::string& id) {
+    for (const auto& [sid, title] : sections)
+      if (id == sid)
+        return std::string("<h2 id=\"") + sid + "\">" + title + " <a class=\"top\" href=\"#contents\">&uarr;</a></h2>\n";
+    return std::string();
   };
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -231,7 +236,7 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
     }
   }
   for (const auto& u : r.units) failed_units += u.ok ? 0 : 1;
-  h << heading(0);
+  h << heading("summary");
   h << "<p>" << r.units.size() << " object &times; gripper units (" << failed_units << " failed), " << r.trials.size()
     << " trials: " << counted << " counted, " << held << " held in every protocol (" << r.suite.protocols.size()
     << " protocols: " << HtmlEscape([&] {
@@ -262,7 +267,7 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
   }
   h << "</div>\n";
 
-  h << heading(1);
+  h << heading("force-closure");
   const auto& fc = a.force_closure;
   h << "<table><tr><th></th><th>held in all protocols</th><th>failed</th></tr>"
     << "<tr><td>predicted force closure</td><td>" << fc.predicted_held << "</td><td>" << fc.predicted_not_held
@@ -275,25 +280,25 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
        "of them, so their 2&times;2 tables are degenerate here; their ROC-AUC still ranks.)</p>"
     << MetricTable(a.force_closure_only) << PlotsOfSection(plots, "force-closure", dir);
 
-  h << heading(2) << MetricTable(a.overall);
+  h << heading("metrics") << MetricTable(a.overall);
   h << "<p class=\"note\">Intervals: " << r.suite.bootstrap_samples
     << " seeded bootstrap resamples of the trials, percentile 95%. Thresholds: &gt; 0 for epsilon, epsilon_inf "
        "and volume (force closure); the median for the other metrics. A metric that predicts the same class for "
        "every trial at its threshold is marked degenerate and its accuracy is not scored.</p>\n";
   h << PlotsOfSection(plots, "metrics", dir);
 
-  h << heading(3) << PlotsOfSection(plots, "reliability", dir);
+  h << heading("reliability") << PlotsOfSection(plots, "reliability", dir);
 
-  h << heading(4);
+  h << heading("per-gripper");
   for (const auto& g : a.per_gripper)
     h << "<h3 id=\"gripper-" << Anchor(g.group) << "\">" << HtmlEscape(g.group) << "</h3><p>" << g.n << " trials, "
       << g.held << " held.</p>" << MetricTable(g);
   if (a.per_gripper.empty()) h << "<p class=\"note\">No counted trials.</p>\n";
 
-  h << PresetAgreementHtml(PresetAgreement(r.trials, PresetAgreementParams(r.suite)));
+  h << PresetAgreementHtml(presets);
 
   // Per object.
-  h << heading(5);
+  h << heading("per-object");
   std::map<std::string, const AgreementGroup*> groups;
   for (const auto& g : a.per_object) groups[g.group] = &g;
   std::vector<std::string> objects;
@@ -361,17 +366,17 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
       h << "<details><summary>" << snap_count << " snapshots</summary>" << snaps.str() << "</details>\n";
   }
 
-  h << heading(6) << FailureGallery(r, dir);
+  h << heading("gallery") << FailureGallery(r, dir);
 
   // Throughput and reproduction.
   const RunTiming& tm = r.timing;
   const double busy = tm.plan_seconds + tm.sim_seconds + tm.render_seconds;
-  h << heading(7) << "<p>" << Fmt(tm.wall_seconds, 1) << " s end to end with " << tm.jobs << " job(s): "
+  h << heading("throughput") << "<p>" << Fmt(tm.wall_seconds, 1) << " s end to end with " << tm.jobs << " job(s): "
     << Fmt(tm.wall_seconds > 0 ? r.trials.size() / tm.wall_seconds : 0, 2) << " trials/s. Time shares: planning "
     << Fmt(busy > 0 ? 100 * tm.plan_seconds / busy : 0, 1) << " %, simulation "
     << Fmt(busy > 0 ? 100 * tm.sim_seconds / busy : 0, 1) << " %, rendering "
     << Fmt(busy > 0 ? 100 * tm.render_seconds / busy : 0, 1) << " %.</p>\n";
-  h << heading(8) << "<p>graspcheck " << Version() << ", suite seed " << r.suite.seed
+  h << heading("reproduce") << "<p>graspcheck " << Version() << ", suite seed " << r.suite.seed
     << ". summary.json records the suite, parameters and input hashes; trials.csv holds every trial; plots/ holds "
        "every plot as SVG and PDF at single- and double-column width, with its data as CSV.</p>\n";
   h << "</body></html>\n";
