@@ -81,6 +81,9 @@ fuzz_one() {
   make_corpus "$t"
   local extra=()
   [ "$t" = contacts ] && extra=(-close_fd_mask=1)  # the quality command prints its JSON result
+  # urdfdom (Debian's liburdfdom-model) leaks inside urdf::parseURDF on some malformed files:
+  # a third-party leak, not ours, so leak detection is off for that target only (docs/fuzzing.md).
+  [ "$t" = urdf ] && extra=(-detect_leaks=0)
   (cd "$scratch" && "$root/$build/fuzz/${t}_fuzzer" "corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=25 \
      -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$findings/" > "$log" 2>&1) || status=$?
   local execs secs

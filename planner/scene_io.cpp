@@ -91,7 +91,22 @@ json PoseToJson(const Eigen::Isometry3d& X) {
               {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
 
+namespace {
+Expected<Scene> ParseSceneFields(const json& j, const std::string& base_dir);
+}  // namespace
+
+// A field of the wrong type (an obstacle "name" that is an object) is a named error, never an
+// escaping json::type_error.
 Expected<Scene> ParseScene(const json& j, const std::string& base_dir) {
+  try {
+    return ParseSceneFields(j, base_dir);
+  } catch (const json::exception& e) {
+    return SceneError(std::string("a field has the wrong type: ") + e.what());
+  }
+}
+
+namespace {
+Expected<Scene> ParseSceneFields(const json& j, const std::string& base_dir) {
   if (!j.is_object()) return SceneError("scene must be a JSON object");
   Scene scene;
   scene.name = j.value("name", std::string());
@@ -194,6 +209,8 @@ Expected<Scene> ParseScene(const json& j, const std::string& base_dir) {
   }
   return scene;
 }
+
+}  // namespace
 
 Expected<Scene> LoadScene(const std::string& path) {
   auto text = ReadFile(path);
