@@ -1,4 +1,4 @@
-// Small string helpers shared by the command line and the benches.
+// Small string helpers shared by the command line, the benches, the report and the plots.
 #pragma once
 
 #include <string>
@@ -15,6 +15,22 @@ inline std::vector<std::string> SplitList(const std::string& s, char separator =
     if (end == std::string::npos) end = s.size();
     if (end > begin) out.push_back(s.substr(begin, end - begin));
     begin = end + 1;
+  }
+  return out;
+}
+
+// Text as HTML, XML or SVG content or attribute value: &, <, >, " and ' escaped.
+inline std::string MarkupEscape(const std::string& in) {
+  std::string out;
+  for (char c : in) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "planner/file_io.h"
+#include "planner/strings.h"
 
 namespace graspcheck {
 namespace {
@@ -49,27 +50,13 @@ std::string Num(double v) {
   return s == "-0" ? "0" : s;
 }
 
-std::string XmlEscape(const std::string& in) {
-  std::string out;
-  for (char c : in) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 class SvgCanvas : public Canvas {
  public:
   SvgCanvas(const PlotSize& size, const std::string& title) {
     s_ << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << Num(size.width_pt) << "pt\" height=\""
        << Num(size.height_pt) << "pt\" viewBox=\"0 0 " << Num(size.width_pt) << " " << Num(size.height_pt)
-       << "\" role=\"img\" aria-label=\"" << XmlEscape(title) << "\" font-family=\"" << kFontFamily
-       << ", sans-serif\">\n<title>" << XmlEscape(title) << "</title>\n";
+       << "\" role=\"img\" aria-label=\"" << MarkupEscape(title) << "\" font-family=\"" << kFontFamily
+       << ", sans-serif\">\n<title>" << MarkupEscape(title) << "</title>\n";
   }
   void Path(const std::vector<Pt>& pts, bool closed, const std::string& stroke, double stroke_w, bool dashed,
             const std::string& fill, double fill_alpha) override {
@@ -98,7 +85,7 @@ class SvgCanvas : public Canvas {
     if (anchor != Anchor::kStart) s_ << " text-anchor=\"" << (anchor == Anchor::kMiddle ? "middle" : "end") << "\"";
     if (rotate_deg != 0) s_ << " transform=\"rotate(" << Num(-rotate_deg) << " " << Num(p.x) << " " << Num(p.y) << ")\"";
     if (color != "#000000") s_ << " fill=\"" << color << "\"";
-    s_ << ">" << XmlEscape(utf8) << "</text>\n";
+    s_ << ">" << MarkupEscape(utf8) << "</text>\n";
   }
   void ClipTo(double x, double y, double w, double h) override {
     ++clips_;

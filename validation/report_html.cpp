@@ -11,6 +11,7 @@
 
 #include "validation/report_plots.h"
 #include "validation/trial_verdict.h"
+#include "planner/strings.h"
 #include "planner/version.h"
 
 namespace graspcheck {
@@ -169,20 +170,7 @@ std::string FailureGallery(const RunResults& r, const std::string& dir) {
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& in) {
-  std::string out;
-  for (char c : in) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string HtmlEscape(const std::string& in) { return MarkupEscape(in); }
 
 std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std::string& dir) {
   const std::vector<ReportPlot> plots = ReportPlots(r, a);
