@@ -283,7 +283,12 @@ void SuiteRun::Schedule(const Prior& prior) {
   for (size_t i = 0; i < n; ++i) {
     trials_done_ += static_cast<int>(unit_trials_[i].size());
     auto it = prior.units.find(units_[i].key);
-    if (it != prior.units.end()) {  // finished before: nothing to redo
+    // Finished before, and the journal still holds every trial it planned: nothing to redo. A
+    // unit whose record survived but whose last trial line was lost (torn, or a journal that a
+    // crash cut shorter than the unit file) is finished again from its stored plan.
+    const bool complete = it != prior.units.end() &&
+                          static_cast<int>(unit_trials_[i].size()) >= it->second.planned_trials;
+    if (complete) {
       results_[i] = it->second;
       ++units_done_;
       ++units_planned_;

@@ -321,6 +321,35 @@ TEST(Resume, TornKillResumeKillResumeReadsBackCompletely) {
   fs::remove_all(dir);
 }
 
+// The journal lost the last trial of a unit whose record was already written (a line torn
+// after the unit finished, or a crash that kept the unit file but not the journal's tail):
+// resume runs that trial again instead of counting the unit finished.
+TEST(Resume, ATornTrialOfAFinishedUnitRunsAgain) {
+  const Suite suite = SyntheticSuite();
+  const std::string reference = FreshDir("torn_finished_ref"), dir = FreshDir("torn_finished");
+  MustRun(suite, SyntheticPipeline(), reference);
+  MustRun(suite, SyntheticPipeline(), dir);
+  const int total = CountLines(ReadAll(reference + "/trials.jsonl"));
+  ASSERT_TRUE(TearLastLine(dir + "/trials.jsonl"));
+  std::atomic<int> simulated{0};
+  SyntheticOptions counting;
+  counting.simulated = &simulated;
+  RunOptions o;
+  o.out_dir = dir;
+  o.jobs = 2;
+  o.resume = true;
+  auto r = RunSuite(suite, SyntheticPipeline(counting), o);
+  ASSERT_TRUE(r.ok()) << r.error().ToString();
+  EXPECT_EQ(simulated.load(), 1);  // only the torn trial
+  EXPECT_EQ(ReadAll(reference + "/trials.csv"), ReadAll(dir + "/trials.csv"));
+  auto back = LoadResultsFolder(dir);
+  ASSERT_TRUE(back.ok()) << back.error().ToString();
+  EXPECT_EQ(static_cast<int>(back->trials.size()), total);
+  EXPECT_TRUE(back->warnings.empty());
+  fs::remove_all(reference);
+  fs::remove_all(dir);
+}
+
 TEST(RunFolder, ASecondRunOnALockedFolderIsRefused) {
   const std::string dir = FreshDir("locked");
   auto held = RunFolder::Open(dir);
