@@ -11,6 +11,9 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+#include <BulletCollision/NarrowPhaseCollision/btPolyhedralContactClipping.h>
+
+#include "sim/hull_sat.h"
 
 namespace graspcheck {
 namespace {
@@ -76,10 +79,39 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
       out->refreshContactPoints();
       return;
     }
+    if (own.size() == 1 && prune_edge_pairs && info.m_enableSatConvex && PrunedSat(a, b, own[0], out)) return;
     btConvexConvexAlgorithm::processCollision(a, b, info, out);
   }
 
+  bool prune_edge_pairs = true;  // WorldParams::prune_edge_pairs
+
  private:
+  btVertexArray face_b_W_, clipped_W_;  // clipping scratch
+
+  // Bullet's polyhedral path (findSeparatingAxis, then clipHullAgainstHull into the pair's own
+  // manifold) with the separating-axis search of sim/hull_sat.h, which returns Bullet's axis
+  // without testing the edge pairs that span no Minkowski face. False: a shape without an edge
+  // graph, left to Bullet.
+  bool PrunedSat(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b, btPersistentManifold* manifold,
+                 btManifoldResult* out) {
+    const auto* ga = static_cast<const HullEdgeGraph*>(a->getCollisionShape()->getUserPointer());
+    const auto* gb = static_cast<const HullEdgeGraph*>(b->getCollisionShape()->getUserPointer());
+    if (!ga || !gb || !ga->valid || !gb->valid) return false;
+    const btConvexPolyhedron* pa = static_cast<const btPolyhedralConvexShape*>(a->getCollisionShape())->getConvexPolyhedron();
+    const btConvexPolyhedron* pb = static_cast<const btPolyhedralConvexShape*>(b->getCollisionShape())->getConvexPolyhedron();
+    if (!pa || !pb) return false;
+    out->setPersistentManifold(manifold);
+    btVector3 n_W;
+    if (FindLeastOverlapAxis(*pa, *ga, a->getWorldTransform(), *pb, *gb, b->getWorldTransform(), &n_W, *out)) {
+      const btScalar threshold = manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
+      face_b_W_.resize(0);
+      btPolyhedralContactClipping::clipHullAgainstHull(n_W, *pa, *pb, a->getWorldTransform(), b->getWorldTransform(),
+                                                       btScalar(-1e30f) - threshold, threshold, face_b_W_, clipped_W_,
+                                                       *out);
+    }
+    out->refreshContactPoints();
+    return true;
+  }
   btVector3 axis_W_{0, 0, 0};  // last verified separating axis (world), zero if none
 
   // Whether this (object piece, hand link) pair is exempt; releases it once its shapes are apart.
@@ -157,12 +189,16 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
 
 struct PretestedHullCreateFunc : btCollisionAlgorithmCreateFunc {
   const btConvexConvexAlgorithm::CreateFunc* base = nullptr;  // Bullet's, for its settings
+  bool prune_edge_pairs = true;
   btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper* a,
                                                  const btCollisionObjectWrapper* b) override {
     void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(PretestedHullAlgorithm));
-    return new (mem) PretestedHullAlgorithm(ci.m_manifold, ci, a, b, base->m_pdSolver, base->m_numPerturbationIterations,
-                                            base->m_minimumPointsPerturbationThreshold);
+    auto* algorithm = new (mem) PretestedHullAlgorithm(ci.m_manifold, ci, a, b, base->m_pdSolver,
+                                                       base->m_numPerturbationIterations,
+                                                       base->m_minimumPointsPerturbationThreshold);
+    algorithm->prune_edge_pairs = prune_edge_pairs;
+    return algorithm;
   }
 };
 
@@ -198,6 +234,7 @@ BulletWorld::BulletWorld(const SimContext& ctx) : ctx_(ctx) {
   config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   hull_algorithm_ = std::make_unique<HullAlgorithmRegistration>();
+  hull_algorithm_->func.prune_edge_pairs = wp.prune_edge_pairs;
   hull_algorithm_->func.base = static_cast<btConvexConvexAlgorithm::CreateFunc*>(
       config_->getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE));
   dispatcher_->registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,

@@ -18,6 +18,7 @@
 
 #include "planner/collision.h"
 #include "planner/contacts.h"
+#include "sim/hull_sat.h"
 #include "sim/simulate.h"
 
 namespace graspcheck {
@@ -131,6 +132,13 @@ struct ContactSummary {
   int palm_points = 0;
   std::vector<double> finger_normal_force;  // [fingers] N, from the last step's contact impulses
   double min_distance = 0;             // m, most negative = deepest penetration (0 if none)
+};
+
+// A convex hull shape that carries the edge graph of its polyhedron (sim/hull_sat.h); its user
+// pointer points to the graph, which the hull-hull narrowphase reads.
+class GraphedHullShape : public btConvexHullShape {
+ public:
+  HullEdgeGraph graph;
 };
 
 struct HullAlgorithmRegistration;  // bullet_world.cpp: the hull-hull narrowphase with a separation pre-test

@@ -15,14 +15,17 @@ btTransform ToBtTransform(const Eigen::Isometry3d& X) {
   return btTransform(m, btVector3(X.translation().x(), X.translation().y(), X.translation().z()));
 }
 
-// A polyhedral hull of the points (expressed in the frame the shape will live in).
+// A polyhedral hull of the points (expressed in the frame the shape will live in), with the edge
+// graph of its faces for the narrowphase (its user pointer).
 std::unique_ptr<btConvexHullShape> MakeHull(const std::vector<Eigen::Vector3d>& points, double margin) {
-  auto hull = std::make_unique<btConvexHullShape>();
+  auto hull = std::make_unique<GraphedHullShape>();
   for (const auto& p : points) hull->addPoint(btVector3(p.x(), p.y(), p.z()), false);
   hull->recalcLocalAabb();
   hull->optimizeConvexHull();        // keep only hull vertices
   hull->setMargin(margin);
   hull->initializePolyhedralFeatures();  // faces for SAT / polyhedral clipping
+  if (const btConvexPolyhedron* poly = hull->getConvexPolyhedron()) hull->graph = BuildHullEdgeGraph(*poly);
+  hull->setUserPointer(&hull->graph);
   return hull;
 }
 

@@ -18,7 +18,9 @@ nlohmann::json WorldParams::ToJson() const {
           {"linear_slop", linear_slop},
           {"warmstarting_factor", warmstarting_factor},
           {"articulated_warmstarting", articulated_warmstarting},
-          {"contact_generation", "polyhedral SAT (initializePolyhedralFeatures, m_enableSatConvex)"},
+          {"contact_generation", prune_edge_pairs
+                                     ? "polyhedral SAT (initializePolyhedralFeatures, m_enableSatConvex), edge pairs pruned on the Gauss map"
+                                     : "polyhedral SAT (initializePolyhedralFeatures, m_enableSatConvex)"},
           {"collision_margin", collision_margin},
           {"restitution", restitution},
           {"contact_stiffness", contact_stiffness},

@@ -45,6 +45,10 @@ struct WorldParams {
   double palm_mass = 1000.0;         // kg, the floating hand's base: an arm-held, stiff hand
   double min_link_mass = 0.05;       // kg, finger links lighter than this are raised to it
   double gear_erp = 0.2;             // mimic (gear) constraint position correction
+  // Hull-hull contacts: Bullet's polyhedral SAT and clipping, with the separating-axis search
+  // testing only the edge pairs that span a face of the Minkowski difference (sim/hull_sat.h):
+  // the same axis, ~10x faster on scanned hulls. false: Bullet's own search over every pair.
+  bool prune_edge_pairs = true;
   double max_link_speed = 100.0;     // m/s or rad/s, Bullet's joint-coordinate velocity cap (plus, each step, the squeeze's own increment: BulletWorld::Step)
   nlohmann::json ToJson() const;
 };

@@ -22,6 +22,10 @@ foreach(src ${TEST_SOURCES})
     GRASPCHECK_BINARY="${CMAKE_BINARY_DIR}/graspcheck")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+# sim's internal narrowphase is tested against Bullet's own, so its test sees Bullet.
+if(TARGET hull_sat_test)
+  target_link_libraries(hull_sat_test PRIVATE PkgConfig::BULLET)
+endif()
 
 # The Python module's tests (tests/python), run by Debian's interpreter with pytest. pytest's
 # exit code 5 (no tests collected) fails like any other non-zero code.

@@ -384,8 +384,8 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
   struct Row {
     std::string gripper;
     int grasps = 0;
-    double rate = 0, rate_exact = 0, plan_cpu = 0;
-    long held = 0, same = 0, slots = 0, steps = 0;
+    double rate = 0, rate_exact = 0, rate_bullet_sat = 0, plan_cpu = 0;
+    long held = 0, same = 0, slots = 0, steps = 0, same_sat = 0, slots_sat = 0;
     SimContextInfo info, info_exact;
   };
   std::vector<Row> rows;
@@ -406,8 +406,15 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
       exact.simplify = false;
       const auto recs = RunJob(j.job, GripperHullBudget{}, &cpu, &r.info);
       const auto recs_exact = RunJob(j.job, exact, &cpu_exact, &r.info_exact);
+      // The same trials with Bullet's own separating-axis search over every edge pair.
+      ValidationJob bullet_sat = j.job;
+      bullet_sat.params.world.prune_edge_pairs = false;
+      double cpu_bullet_sat = 0;
+      const auto recs_bullet_sat = RunJob(bullet_sat, GripperHullBudget{}, &cpu_bullet_sat, nullptr);
       r.rate = recs.size() / cpu;
       r.rate_exact = recs_exact.size() / cpu_exact;
+      r.rate_bullet_sat = recs_bullet_sat.size() / cpu_bullet_sat;
+      CountAgreement(recs, recs_bullet_sat, &r.same_sat, &r.slots_sat);
       for (const auto& rec : recs) {
         r.held += rec.held_all;
         for (const auto& p : rec.protocols) r.steps += p.steps;
@@ -417,15 +424,17 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
     }
   }
   std::printf("YCB mug, close+gravity6+shake, trials/s of one core (thread CPU):\n");
-  std::printf("  %-14s %6s %12s %12s %11s %18s %10s %10s %9s\n", "gripper", "grasps", "simplified", "exact hulls",
-              "steps/trial", "hull vertices", "held all", "agreement", "plan CPU");
+  std::printf("  %-14s %6s %12s %12s %12s %11s %18s %10s %10s %10s %9s\n", "gripper", "grasps", "simplified", "exact hulls",
+              "Bullet SAT", "steps/trial", "hull vertices", "held all", "agreement", "same SAT", "plan CPU");
   for (const Row& r : rows) {
     char verts[40];
     std::snprintf(verts, sizeof verts, "%d / %d", r.info.gripper_hull_vertices, r.info_exact.gripper_hull_vertices);
-    std::printf("  %-14s %6d %12.1f %12.1f %11.0f %18s %6ld/%-3d %9.1f%% %8.1f s\n", r.gripper.c_str(), r.grasps, r.rate,
-                r.rate_exact, double(r.steps) / std::max(1, r.grasps), verts, r.held, r.grasps, 100.0 * r.same / std::max(1L, r.slots), r.plan_cpu);
+    std::printf("  %-14s %6d %12.1f %12.1f %12.1f %11.0f %18s %6ld/%-3d %9.1f%% %9.1f%% %8.1f s\n", r.gripper.c_str(), r.grasps,
+                r.rate, r.rate_exact, r.rate_bullet_sat, double(r.steps) / std::max(1, r.grasps), verts, r.held, r.grasps,
+                100.0 * r.same / std::max(1L, r.slots), 100.0 * r.same_sat / std::max(1L, r.slots_sat), r.plan_cpu);
     state.counters[r.gripper + "_trials_per_s"] = r.rate;
     state.counters[r.gripper + "_trials_per_s_exact_hulls"] = r.rate_exact;
+    state.counters[r.gripper + "_trials_per_s_bullet_sat"] = r.rate_bullet_sat;
   }
 }
 BENCHMARK(BM_GrippersOnYcbMug)->Unit(benchmark::kMillisecond)->Iterations(1);

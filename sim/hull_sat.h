@@ -1,0 +1,47 @@
+// Internal to sim/: the separating-axis test of two convex hulls that the hull-hull narrowphase
+// runs in place of Bullet's btPolyhedralContactClipping::findSeparatingAxis.
+//
+// Bullet tests every face normal of both hulls and the cross product of every pair of unique edge
+// directions, projecting both hulls on each axis: for two scanned hulls of ~100 vertices that is
+// ~30,000 axes and 3 million vertex projections per pair and step, most of a real gripper's
+// trial time. Only the edge pairs whose arcs on the Gauss map cross span a face of the Minkowski
+// difference, and the least overlap over all directions is reached at the normal of such a face
+// (or of a face of either hull). This test keeps Bullet's face axes and its measure of overlap
+// (the smaller of the two interval overlaps, on the same world-space vertices, in the same
+// order, with the same tie rule) and drops the edge pairs that cannot span a Minkowski face,
+// so it returns Bullet's axis and depth at a small fraction of the cost. It also adds Bullet's
+// edge-edge contact point when the least-overlap axis comes from an edge pair.
+#pragma once
+
+#include <vector>
+
+#include <btBulletCollisionCommon.h>
+#include <BulletCollision/CollisionShapes/btConvexPolyhedron.h>
+
+namespace graspcheck {
+
+// The edge structure of a hull's polyhedron (btConvexPolyhedron, Bullet's merged faces), built
+// once per shape.
+struct HullEdgeGraph {
+  struct Edge {
+    int f0 = 0, f1 = 0;    // the two faces of `face_normals` it separates
+    int axis = -1;         // index into axes: the Bullet direction it stands for
+  };
+  std::vector<btVector3> face_normals;  // unit, outward, shape frame (of the exact hull's faces)
+  std::vector<Edge> edges;              // each non-flat edge once
+  std::vector<btVector3> axes;          // the polyhedron's m_uniqueEdges (Bullet's edge directions)
+  std::vector<int> uncovered;           // axes no exact edge stands for, paired with every axis
+  bool valid = false;                   // false: the hull's topology could not be read; use Bullet's test
+};
+
+// From the polyhedron's own vertices (the exact hull of them, through btConvexHullComputer).
+HullEdgeGraph BuildHullEdgeGraph(const btConvexPolyhedron& polyhedron);
+
+// The axis of least overlap between hull A at X_WA and hull B at X_WB, oriented from B's centre
+// towards A's (Bullet's normal-on-B). Returns false when some axis separates the hulls (no
+// contact); else sets *n_W and adds the edge-edge point to `result` as Bullet does.
+bool FindLeastOverlapAxis(const btConvexPolyhedron& a, const HullEdgeGraph& ga, const btTransform& X_WA,
+                          const btConvexPolyhedron& b, const HullEdgeGraph& gb, const btTransform& X_WB,
+                          btVector3* n_W, btDiscreteCollisionDetectorInterface::Result& result);
+
+}  // namespace graspcheck
