@@ -74,6 +74,34 @@ void AddInertialFrame(RenderScene* scene, const MassProperties& mass, const Tria
   }
 }
 
+void AddGripperProfileMarks(RenderScene* scene, const GripperModel& model, const std::vector<Eigen::Isometry3d>& X_WL,
+                            const Eigen::Isometry3d& X_WG) {
+  // The hand's size as drawn: the farthest collision vertex from the palm origin.
+  double size = 1e-3;
+  for (size_t l = 0; l < model.links.size() && l < X_WL.size(); ++l)
+    for (const LinkGeometry& g : model.links[l].collisions)
+      for (const Eigen::Vector3d& v : g.mesh_Geo.vertices)
+        size = std::max(size, (X_WL[l] * (g.X_LGeo * v) - X_WG.translation()).norm());
+  const double shaft = 0.012 * size;
+  auto arrow = [&](const Eigen::Vector3d& dir_G, double length, double radius, const Eigen::Vector4d& rgba) {
+    Eigen::Isometry3d X_GA = Eigen::Isometry3d::Identity();
+    X_GA.linear() = RotationFromZ(dir_G.normalized());
+    Material m;
+    m.rgba = rgba;
+    m.cast_shadow = false;
+    AddMesh(scene, std::make_shared<TriangleMesh>(MakeArrowMesh(length, radius, 2.4 * radius, 6 * radius)), X_WG * X_GA, m);
+  };
+  const Eigen::Vector4d axis_colors[3] = {{0.85, 0.15, 0.15, 1}, {0.15, 0.65, 0.20, 1}, {0.15, 0.30, 0.90, 1}};
+  for (int k = 0; k < 3; ++k) arrow(Eigen::Vector3d::Unit(k), 0.45 * size, shaft, axis_colors[k]);
+  arrow(model.profile.approach_G, 1.3 * size, 1.6 * shaft, Eigen::Vector4d(0.08, 0.08, 0.08, 1));
+  Material pad;
+  pad.rgba = Eigen::Vector4d(0.95, 0.55, 0.10, 1.0);
+  for (const FingerSpec& f : model.profile.fingers)
+    for (int l : f.pad_link_indices)
+      for (const LinkGeometry& g : model.links[l].collisions)
+        AddMesh(scene, std::make_shared<TriangleMesh>(g.mesh_Geo), X_WL[l] * g.X_LGeo, pad);
+}
+
 GripperVisual BuildGripperVisual(const GripperModel& model) {
   GripperVisual v;
   for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {

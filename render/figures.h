@@ -66,6 +66,12 @@ GripperVisual BuildGripperVisual(const GripperModel& model);
 void AddGripper(RenderScene* scene, const GripperVisual& visual, const std::vector<Eigen::Isometry3d>& X_WL,
                 double alpha = 1.0);
 
+// What a profile says about the hand, to check it by eye (render gripper --axes): the palm
+// frame G at its origin (x red, y green, z blue), the approach axis (black, longer, from the
+// palm origin) and the pads' collision geometry in orange, sized to the hand as posed (X_WL).
+void AddGripperProfileMarks(RenderScene* scene, const GripperModel& model, const std::vector<Eigen::Isometry3d>& X_WL,
+                            const Eigen::Isometry3d& X_WG);
+
 // X_WG * X_GL for every link at configuration q (mimic joints applied).
 std::vector<Eigen::Isometry3d> GripperLinkPosesInWorld(const GripperModel& model, const Eigen::Isometry3d& X_WG,
                                                        const GripperConfiguration& q);

@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "planner/file_io.h"
 #include "planner/gripper.h"
+#include "planner/gripper_init.h"
 #include "planner/gripper_opening.h"
 #include "validation/cli/command.h"
 #include "validation/cli/parse.h"
@@ -27,11 +32,48 @@ const char* JointTypeName(GripperJoint::Type t) {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// graspcheck gripper init URDF: a skeleton profile guessed from the URDF (planner/gripper_init.h).
+int RunGripperInit(const std::vector<std::string>& argv) {
+  std::string urdf, out, name;
+  bool force = false, yes = false;
+  Parser p("gripper init", "Writes a skeleton gripper profile guessed from a URDF as it ships: palm link, finger joints,\n"
+                           "close directions, pads, approach and closing axes, opening and grip force. Each guess is\n"
+                           "printed with its reason; check them (graspcheck render gripper PROFILE --axes) before use.");
+  p.Positional("URDF", &urdf, "the gripper's URDF");
+  p.Text("--out", &out, "profile to write [default NAME.profile.json in the working folder]", "PATH");
+  p.Text("--name", &name, "the profile's name [default the URDF's robot name]", "NAME");
+  p.Flag("--force", &force, "replace an existing profile");
+  p.Flag("--yes,-y", &yes, "write without asking (asked only on a terminal)");
+  if (int rc = p.Parse(argv); rc >= 0) return rc;
+  const std::string dir = out.empty() ? "." : std::filesystem::path(out).parent_path().string();
+  auto guess = GuessGripperProfile(urdf, dir.empty() ? "." : dir, name);
+  if (!guess) return Fail(kExitInputError, guess.error().ToString());
+  if (out.empty()) out = guess->profile["name"].get<std::string>() + ".profile.json";
+  for (const auto& n : guess->notes) std::printf("  %s\n", n.c_str());
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !force)
+    return Fail(kExitUsage, "gripper init: " + out + " exists; pass --force to replace it");
+  if (!yes && isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)) {
+    std::printf("write %s? [y/N] ", out.c_str());
+    std::fflush(stdout);
+    char answer[16] = {0};
+    if (!std::fgets(answer, sizeof answer, stdin) || (answer[0] != 'y' && answer[0] != 'Y')) {
+      std::printf("nothing written\n");
+      return kExitOk;
+    }
+  }
+  if (auto s = WriteFileAtomic(out, guess->profile.dump(2) + "\n"); !s) return Fail(kExitIoError, s.error().ToString());
+  std::printf("wrote %s; check it: graspcheck render gripper %s --axes --out gripper.png\n", out.c_str(), out.c_str());
+  return kExitOk;
+}
+
 int RunGripper(const std::vector<std::string>& argv) {
+  if (!argv.empty() && argv[0] == "init") return RunGripperInit({argv.begin() + 1, argv.end()});
   std::string name;
   bool json = false;
   Parser p("gripper", "Loads a gripper (bundled: parallel_jaw, three_contact, franka_hand) and prints its model:\n"
-                      "links, joints, limits, profile, opening and the loader's warnings.");
+                      "links, joints, limits, profile, opening and the loader's warnings.\n"
+                      "graspcheck gripper init URDF writes a skeleton profile for a URDF (gripper init --help).");
   p.Positional("GRIPPER", &name, "bundled gripper name or profile path");
   p.Flag("--json", &json, "print JSON");
   if (int rc = p.Parse(argv); rc >= 0) return rc;

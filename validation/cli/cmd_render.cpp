@@ -80,6 +80,7 @@ struct RenderArgs {
   double lambda = 0;
   int max_parts = 16;
   std::string opening = "open";
+  bool profile_marks = false;  // render gripper --axes
   int index = 0;
   double gripper_alpha = 0;  // default per kind
   std::string gripper, mesh, grasps, title, snapshot = "deciding";
@@ -117,7 +118,10 @@ void DeclareFlags(const std::string& kind, Parser& p, RenderArgs& a) {
     p.Real("--lambda", settings::kLambda, &a.lambda);
     p.Int("--max-parts", settings::kMaxParts, &a.max_parts, "components at most [1..4096; default 16]");
   }
-  if (kind == "gripper") p.Text("--opening", &a.opening, "open, closed or a fraction 0..1 [default open]", "open|closed|F");
+  if (kind == "gripper") {
+    p.Text("--opening", &a.opening, "open, closed or a fraction 0..1 [default open]", "open|closed|F");
+    p.Flag("--axes", &a.profile_marks, "mark the palm frame (x red, y green, z blue), the approach axis (black) and the pads (orange)");
+  }
   if (kind == "grasp" || kind == "scene") {
     p.Int("-i,--index", {"index", 0, 0, INT32_MAX, "", "candidate in file order (0 = best)"}, &a.index);
     p.Real("--gripper-alpha", {"gripper_alpha", 0.45, 0.0, false, 1.0, "", "gripper opacity (grasp 0.45, scene 1)"},
@@ -311,7 +315,9 @@ int RenderGripper(const std::vector<std::string>& pos, const RenderArgs& a, cons
   // Approach axis pointing down, as when grasping from above.
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
   X_WG.linear() = Eigen::Quaterniond::FromTwoVectors(model->profile.approach_G, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  AddGripper(&scene, visual, GripperLinkPosesInWorld(*model, X_WG, q));
+  const std::vector<Eigen::Isometry3d> X_WL = GripperLinkPosesInWorld(*model, X_WG, q);
+  AddGripper(&scene, visual, X_WL, a.profile_marks ? 0.35 : 1.0);
+  if (a.profile_marks) AddGripperProfileMarks(&scene, *model, X_WL, X_WG);
   return RenderAndWrite(std::move(scene), c);
 }
 
