@@ -49,10 +49,16 @@ struct Candidate {
 
 // Overlap of the two point sets along n; false if n separates them. Keeps n in *best when its
 // overlap is strictly smaller (the first of equal ones wins, as in Bullet).
+// `floor` is a lower bound on the overlap along n (the two inner balls'); an axis whose floor is
+// above the best overlap so far can neither separate the hulls nor improve on it, so it is not
+// projected. The bound holds exactly; kFloorSlack keeps rounding of the projections out of it.
+constexpr btScalar kFloorSlack = 1e-9;  // m
+
 bool TestAxis(const std::vector<btVector3>& a_W, const std::vector<btVector3>& b_W, const btVector3& n,
-              Candidate* best, bool* improved) {
-  const Extent ea = Project(a_W, n), eb = Project(b_W, n);
+              btScalar floor, Candidate* best, bool* improved) {
   *improved = false;
+  if (floor > best->depth + kFloorSlack) return true;
+  const Extent ea = Project(a_W, n), eb = Project(b_W, n);
   if (ea.hi < eb.lo || eb.hi < ea.lo) return false;
   const btScalar d0 = ea.hi - eb.lo, d1 = eb.hi - ea.lo;
   const btScalar depth = d0 < d1 ? d0 : d1;
@@ -141,6 +147,15 @@ HullEdgeGraph BuildHullEdgeGraph(const btConvexPolyhedron& poly) {
   for (const auto& e : g.edges) covered[e.axis] = 1;
   for (int k = 0; k < static_cast<int>(covered.size()); ++k)
     if (!covered[k]) g.uncovered.push_back(k);
+  // The ball about the polyhedron's centre inside every face plane: no axis sees the hull
+  // thinner than it, which bounds the overlap of two hulls from below (FindLeastOverlapAxis).
+  double inner = std::numeric_limits<double>::max();
+  for (int f = 0; f < poly.m_faces.size(); ++f) {
+    const btFace& face = poly.m_faces[f];
+    const btVector3 n(face.m_plane[0], face.m_plane[1], face.m_plane[2]);
+    inner = std::min(inner, -(n.dot(poly.m_localCenter) + face.m_plane[3]) / std::max(btScalar(1e-300), n.length()));
+  }
+  g.inner_radius = poly.m_faces.size() > 0 && inner > 0 ? inner : 0.0;
   g.valid = true;
   return g;
 }
@@ -158,14 +173,16 @@ bool FindLeastOverlapAxis(const btConvexPolyhedron& a, const HullEdgeGraph& ga, 
   Candidate best;
   bool improved = false;
   auto oriented = [&](btVector3 n) { return centres_W.dot(n) < 0 ? n * btScalar(-1) : n; };
+  const btScalar inner = ga.inner_radius + gb.inner_radius;
+  auto floor = [&](const btVector3& n) { return inner - std::fabs(centres_W.dot(n)) / n.length(); };
   // Face normals of A, then of B: every one, as Bullet tests them.
   for (int i = 0; i < a.m_faces.size(); ++i) {
     const btVector3 n = oriented(X_WA.getBasis() * btVector3(a.m_faces[i].m_plane[0], a.m_faces[i].m_plane[1], a.m_faces[i].m_plane[2]));
-    if (!TestAxis(a_W, b_W, n, &best, &improved)) return false;
+    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
   }
   for (int i = 0; i < b.m_faces.size(); ++i) {
     const btVector3 n = oriented(X_WB.getBasis() * btVector3(b.m_faces[i].m_plane[0], b.m_faces[i].m_plane[1], b.m_faces[i].m_plane[2]));
-    if (!TestAxis(a_W, b_W, n, &best, &improved)) return false;
+    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
   }
   // Edge pairs that span a Minkowski face, each pair of directions once, in Bullet's order.
   na_W.resize(ga.face_normals.size());
@@ -197,7 +214,7 @@ bool FindLeastOverlapAxis(const btConvexPolyhedron& a, const HullEdgeGraph& ga, 
     btVector3 n = e_a.cross(e_b);
     if (NearlyZero(n)) continue;
     n = oriented(n.normalize());
-    if (!TestAxis(a_W, b_W, n, &best, &improved)) return false;
+    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
     if (improved) {  // faces were tested first: the least overlap is now this edge pair's
       best.from_edges = true;
       best.edge_a_W = e_a;

@@ -31,6 +31,7 @@ struct HullEdgeGraph {
   std::vector<Edge> edges;              // each non-flat edge once
   std::vector<btVector3> axes;          // the polyhedron's m_uniqueEdges (Bullet's edge directions)
   std::vector<int> uncovered;           // axes no exact edge stands for, paired with every axis
+  double inner_radius = 0;              // m, of the largest ball about m_localCenter inside the hull
   bool valid = false;                   // false: the hull's topology could not be read; use Bullet's test
 };
 
