@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "planner/file_io.h"
+#include "planner/metrics.h"
 #include "planner/scene_io.h"
 #include "planner/version.h"
 
@@ -113,6 +114,10 @@ json CandidateToJson(const GraspCandidate& c) {
   }
   const auto& f = c.filters;
   const auto& q = c.quality;
+  json metrics = MetricsToJson(q);
+  metrics["force_closure"] = q.force_closure;
+  metrics["facet_contacts"] = q.facet_contacts;
+  metrics["wrench_count"] = q.wrench_count;
   return json{{"id", c.id},
               {"rank", c.rank},
               {"component", c.component},
@@ -130,15 +135,7 @@ json CandidateToJson(const GraspCandidate& c) {
                 {"reachability", VerdictName(f.reachability)},
                 {"force_closure", VerdictName(f.force_closure)},
                 {"reason", f.reason}}},
-              {"metrics",
-               {{"force_closure", q.force_closure},
-                {"epsilon", q.epsilon},
-                {"epsilon_inf", q.epsilon_inf},
-                {"volume", q.volume},
-                {"sigma_min", q.sigma_min},
-                {"facet_centrality", q.facet_centrality},
-                {"facet_contacts", q.facet_contacts},
-                {"wrench_count", q.wrench_count}}}};
+              {"metrics", metrics}};
 }
 
 Expected<GraspCandidate> CandidateFromJson(const json& j) {
@@ -176,11 +173,7 @@ Expected<GraspCandidate> CandidateFromJson(const json& j) {
     c.filters.reason = f.value("reason", "");
     const json m = j.value("metrics", json::object());
     c.quality.force_closure = m.value("force_closure", false);
-    c.quality.epsilon = m.value("epsilon", 0.0);
-    c.quality.epsilon_inf = m.value("epsilon_inf", 0.0);
-    c.quality.volume = m.value("volume", 0.0);
-    c.quality.sigma_min = m.value("sigma_min", 0.0);
-    c.quality.facet_centrality = m.value("facet_centrality", 0.0);
+    MetricsFromJson(m, &c.quality);
     c.quality.facet_contacts = m.value("facet_contacts", 0);
     c.quality.wrench_count = m.value("wrench_count", 0);
   } catch (const std::exception& e) {

@@ -96,14 +96,6 @@ std::string CheckApproach(const PlanningProblem& problem, const std::vector<Isom
   return "";
 }
 
-double MetricValue(const GraspQuality& q, const std::string& metric) {
-  if (metric == "epsilon_inf") return q.epsilon_inf;
-  if (metric == "volume") return q.volume;
-  if (metric == "sigma_min") return q.sigma_min;
-  if (metric == "facet_centrality") return q.facet_centrality;
-  return q.epsilon;
-}
-
 struct Evaluation {
   GraspCandidate candidate;
   std::string contact_failure;
@@ -209,7 +201,7 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
   c.quality = *q;
   c.filters.force_closure = q->force_closure ? Verdict::kPass : Verdict::kFail;
   if (!q->force_closure) c.filters.reason = "force closure: origin not strictly inside the wrench hull";
-  c.score = MetricValue(c.quality, params.ranking_metric);
+  c.score = RankingScore(c.quality, params.ranking_metric);
   return ev;
 }
 
@@ -405,7 +397,7 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
       {"max_stop_short", params.max_stop_short},
       {"collision_margin", params.collision_margin},
       {"approach_clearance", params.approach_clearance},
-      {"ranking_metric", params.ranking_metric},
+      {"ranking_metric", MetricName(params.ranking_metric)},
       {"compute_volume", params.compute_volume},
       {"threads", params.threads},
       {"pregrasp_distance", problem.gripper->profile.pregrasp_distance},

@@ -15,6 +15,7 @@
 #include "planner/gripper.h"
 #include "planner/mass_properties.h"
 #include "planner/mesh.h"
+#include "planner/metrics.h"
 #include "planner/mesh_io.h"
 #include "planner/quality.h"
 #include "planner/scene.h"
@@ -54,7 +55,7 @@ struct PlanParams {
                                  // can be); < 0: the hand stops wherever it first nears the object
   double collision_margin = 0.0; // m, clearance required between gripper and obstacles/table/object
   int threads = 1;               // results are identical for any thread count
-  std::string ranking_metric = "epsilon";  // epsilon, epsilon_inf, volume, sigma_min, facet_centrality
+  Metric ranking_metric = Metric::kEpsilon;  // score = RankingScore (planner/metrics.h)
   double approach_clearance = 1e-3;  // m, the open hand stops this short of touching the object
   bool compute_volume = false;    // 6-D hull volume (full qhull, ~1-16 ms) for candidates that reach quality
   PlanProgress* progress = nullptr;  // optional counters, updated as candidates are screened

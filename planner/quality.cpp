@@ -338,6 +338,11 @@ Expected<GraspQuality> EvaluateGraspQuality(const std::vector<Contact>& contacts
       }
     q.facet_centrality = q.facet_contacts > 0 ? sum / q.facet_contacts : 0.0;
   }
+  // The metrics that bring their own function (planner/metrics.cpp), in the table's order.
+  const MetricInput input{contacts, params, set.wrenches, mesh_O, q};
+  for (const MetricInfo& row : Metrics())
+    if (row.compute && (!row.enabled || params.*row.enabled) && (!row.needs_mesh || mesh_O))
+      q.*row.value = row.compute(input);
   return q;
 }
 

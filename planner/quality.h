@@ -16,6 +16,7 @@
 #include "planner/contact.h"
 #include "planner/error.h"
 #include "planner/mesh.h"
+#include "planner/metrics.h"  // GraspQuality and the metric list
 
 namespace graspcheck {
 
@@ -38,17 +39,6 @@ struct QualityParams {
   bool compute_epsilon_inf = true;  // L-infinity epsilon (support-function method)
   bool use_reference_epsilon = false;  // true: epsilon and volume from the full qhull hull, not the fast paths
   double facet_angle_tolerance = 1e-3;  // rad: edge-adjacent triangles this close in normal share a facet
-};
-
-struct GraspQuality {
-  bool force_closure = false;   // origin strictly inside the L1 hull
-  double epsilon = 0;           // Ferrari-Canny L1, dimensionless (forces in units of grip force)
-  double epsilon_inf = 0;       // L-infinity: Minkowski sum of per-contact cone hulls
-  double volume = 0;            // 6-D volume of the L1 hull
-  double sigma_min = 0;         // smallest singular value of the 6 x 3k grasp matrix
-  double facet_centrality = 0;  // [0,1], 1 = every contact at its facet's centroid (seed's suggestion)
-  int facet_contacts = 0;       // contacts whose facet was known (mesh given, triangle >= 0); 0 = no value
-  int wrench_count = 0;         // columns of the primitive wrench matrix
 };
 
 // Orthonormal t1, t2 with (t1, t2, n) right-handed; deterministic for a given n.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "planner/metrics.h"
 #include "planner/settings.h"
 
 namespace graspcheck {
@@ -95,11 +96,12 @@ nlohmann::ordered_json QualityReportJson(const QualityInput& in, const GraspQual
   nlohmann::ordered_json out;
   const QualityParams& p = in.params;
   out["force_closure"] = q.force_closure;
-  out["epsilon"] = q.epsilon;
-  out["epsilon_inf"] = q.epsilon_inf;
-  out["volume"] = p.compute_volume ? nlohmann::ordered_json(q.volume) : nlohmann::ordered_json(nullptr);
-  out["sigma_min"] = q.sigma_min;
-  out["facet_centrality"] = nullptr;  // needs the mesh the contacts lie on; not part of this input
+  // Every metric; null where it was not computed (switched off, or it needs the mesh the
+  // contacts lie on, which is not part of this input).
+  for (const MetricInfo& m : Metrics()) {
+    const bool computed = !m.needs_mesh && (!m.enabled || p.*m.enabled);
+    out[m.name] = computed ? nlohmann::ordered_json(q.*m.value) : nlohmann::ordered_json(nullptr);
+  }
   out["wrench_count"] = q.wrench_count;
   out["epsilon_method"] = p.use_reference_epsilon ? "qhull" : "fast";
   out["parameters"] = {{"mu", p.mu},

@@ -827,14 +827,6 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
   rec.gripper = ctx.gripper->profile.name;
   rec.grasp_id = grasp.id;
   rec.component = grasp.component;
-  rec.predicted_force_closure = grasp.quality.force_closure;
-  rec.epsilon = grasp.quality.epsilon;
-  rec.metrics = {{"epsilon", grasp.quality.epsilon},
-                 {"epsilon_inf", grasp.quality.epsilon_inf},
-                 {"volume", grasp.quality.volume},
-                 {"sigma_min", grasp.quality.sigma_min},
-                 {"facet_centrality", grasp.quality.facet_centrality},
-                 {"score", grasp.score}};
   rec.sim_params = ctx.params.ToJson();
   rec.sim_params["object_mass"] = ctx.object_mass;
   rec.sim_params["object_inertia_principal"] = {ctx.object_inertia_P.x(), ctx.object_inertia_P.y(),

@@ -75,7 +75,8 @@ SimContextInfo GetSimContextInfo(const SimContext& context);
 // Runs `protocols` (names from AllProtocols(); "close" is always run first) on one grasp.
 // Never throws: a world that cannot be built or a diverging simulation is recorded in the
 // returned record (error / unstable). States at the end of close and of each protocol are
-// appended to `states` when given (and params.record_states).
+// appended to `states` when given (and params.record_states). The record's prediction fields
+// (predicted_force_closure, epsilon, metrics) are left empty: the simulator knows no metrics.
 TrialRecord RunTrial(const SimContext& context, const GraspCandidate& grasp,
                      const std::vector<std::string>& protocols, std::vector<SimState>* states = nullptr);
 

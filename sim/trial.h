@@ -56,9 +56,10 @@ struct TrialRecord {
   std::string gripper;               // gripper name
   int grasp_id = 0;
   int component = -1;
+  // The planner's prediction, written by validation (RecordPrediction), never by the simulator.
   bool predicted_force_closure = false;
-  double epsilon = 0;                // analytic, copied from the plan
-  nlohmann::json metrics;            // every analytic metric from the plan
+  double epsilon = 0;                // analytic, the plan's
+  nlohmann::json metrics;            // {"name": value}: the plan's metrics
   std::vector<ProtocolResult> protocols;
   double empirical_epsilon = -1;     // min breaking wrench / grip force; -1 if wrench not run
   bool held_all = false;             // held in every protocol that ran (and none unstable)

@@ -92,14 +92,6 @@ std::vector<GraspCandidate> ChooseCandidates(const std::vector<GraspCandidate>& 
   return chosen;
 }
 
-nlohmann::json QualityJson(const GraspQuality& q) {
-  return {{"epsilon", q.epsilon},
-          {"epsilon_inf", q.epsilon_inf},
-          {"volume", q.volume},
-          {"sigma_min", q.sigma_min},
-          {"facet_centrality", q.facet_centrality}};
-}
-
 Status RenderFigureFile(const RenderScene& scene, const std::string& path, int w, int h) {
   auto renderer = ThreadRenderer();
   if (!renderer) return renderer.error();
@@ -352,7 +344,7 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
   for (const auto& c : state->candidates)
     plan_json["simulated_candidates"].push_back({{"id", c.id}, {"component", c.component},
                                                  {"force_closure", c.quality.force_closure},
-                                                 {"quality", QualityJson(c.quality)}, {"opening", c.opening}});
+                                                 {"quality", MetricsToJson(c.quality)}, {"opening", c.opening}});
   WriteFileAtomic(abs_unit + "/plan.json", plan_json.dump(1) + "\n");
   pu.info.plan_seconds = Since(t_start);
   // Last: its presence means the plan is complete (a failed write only costs a re-plan).
@@ -405,9 +397,7 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
     auto made = MakeSimContext(st.problem.gripper, st.sim_object, st.sim_params);
     if (!made) {
       rec.error = made.error().ToString();
-      rec.predicted_force_closure = grasp.quality.force_closure;
-      rec.epsilon = grasp.quality.epsilon;
-      rec.metrics = QualityJson(grasp.quality);
+      RecordPrediction(grasp, &rec);
       return rec;
     }
     ctx = *made;
@@ -420,9 +410,7 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
     std::lock_guard<std::mutex> lock(st.mutex);
     st.contexts.push_back(ctx);
   }
-  rec.predicted_force_closure = grasp.quality.force_closure;
-  rec.epsilon = grasp.quality.epsilon;
-  if (!rec.metrics.is_object() || rec.metrics.empty()) rec.metrics = QualityJson(grasp.quality);
+  RecordPrediction(grasp, &rec);
   rec.component = grasp.component;
   if (states.empty()) states = rec.states;
   rec.states.clear();  // poses are in the snapshots; keep trials.jsonl small

@@ -123,7 +123,7 @@ nlohmann::json CompareOrdersReport::ToJson(const PlanParams& base, int seeds) co
                        {"seconds", t.seconds}, {"mean_best_score", t.mean_best_score}, {"feasible", t.feasible},
                        {"wins", t.wins}});
   return {{"format", "graspcheck-compare-orders"},
-          {"ranking_metric", base.ranking_metric},
+          {"ranking_metric", MetricName(base.ranking_metric)},
           {"candidates", base.candidates},
           {"position_sigma_rel", base.position_sigma_rel},
           {"max_stop_short", base.max_stop_short},

@@ -11,6 +11,7 @@
 
 #include "validation/report_plots.h"
 #include "validation/trial_verdict.h"
+#include "planner/metrics.h"
 #include "planner/strings.h"
 #include "planner/version.h"
 
@@ -18,6 +19,17 @@ namespace graspcheck {
 namespace fs = std::filesystem;
 
 namespace {
+
+// "epsilon, epsilon_inf and volume": the metrics whose 2x2 table splits at > 0.
+std::string PositiveMetricsText() {
+  std::vector<std::string> names;
+  for (const MetricInfo& m : Metrics())
+    if (m.threshold == MetricThreshold::kPositive) names.push_back(m.name);
+  std::string text;
+  for (size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return text;
+}
 
 std::string Fmt(double v, int digits = 3) {
   if (!std::isfinite(v)) return "n/a";
@@ -270,8 +282,8 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
 
   h << heading("metrics") << MetricTable(a.overall);
   h << "<p class=\"note\">Intervals: " << r.suite.bootstrap_samples
-    << " seeded bootstrap resamples of the trials, percentile 95%. Thresholds: &gt; 0 for epsilon, epsilon_inf "
-       "and volume (force closure); the median for the other metrics. A metric that predicts the same class for "
+    << " seeded bootstrap resamples of the trials, percentile 95%. Thresholds: &gt; 0 for " << PositiveMetricsText()
+    << " (force closure); the median for the other metrics. A metric that predicts the same class for "
        "every trial at its threshold is marked degenerate and its accuracy is not scored.</p>\n";
   h << PlotsOfSection(plots, "metrics", dir);
 

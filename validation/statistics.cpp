@@ -8,6 +8,8 @@
 #include <random>
 #include <thread>
 
+#include "planner/metrics.h"
+
 namespace graspcheck {
 namespace {
 
@@ -415,7 +417,8 @@ double SortedQuantile(const std::vector<double>& sorted, double q) {
 }
 
 bool MetricThresholdIsZero(const std::string& metric) {
-  return metric == "epsilon" || metric == "epsilon_inf" || metric == "volume";
+  const MetricInfo* m = FindMetric(metric);
+  return m && m->threshold == MetricThreshold::kPositive;
 }
 
 AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,

@@ -139,8 +139,8 @@ struct AgreementReport {
   ConfusionTable force_closure;
 };
 
-// Threshold for a metric's 2x2 table: 0 for the wrench-space metrics where "> 0" means force
-// closure (epsilon, epsilon_inf, volume), the median otherwise (documented in docs/suite.md).
+// Threshold for a metric's 2x2 table: 0 for the metrics where "> 0" means force closure
+// (MetricThreshold::kPositive in planner/metrics.h), the median otherwise (docs/suite.md).
 bool MetricThresholdIsZero(const std::string& metric);
 
 // The whole agreement analysis over `metric_names` (metrics missing from a sample are skipped

@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <set>
 
+#include "planner/metrics.h"
+
 namespace graspcheck {
-
-namespace {
-
-const std::vector<std::string> kPreferredMetrics = {"epsilon", "epsilon_inf", "volume", "sigma_min",
-                                                    "facet_centrality"};
-
-}  // namespace
 
 const ProtocolResult* DecidingProtocol(const TrialRecord& t) {
   if (!t.error.empty() || t.held_all) return nullptr;
@@ -48,6 +43,13 @@ bool TrialCounts(const TrialRecord& t) {
   return true;
 }
 
+void RecordPrediction(const GraspCandidate& grasp, TrialRecord* t) {
+  t->predicted_force_closure = grasp.quality.force_closure;
+  t->epsilon = grasp.quality.epsilon;
+  t->metrics = MetricsToJson(grasp.quality);
+  t->metrics["score"] = grasp.score;
+}
+
 bool TrialMetric(const TrialRecord& t, const std::string& name, double* value) {
   if (t.metrics.is_object() && t.metrics.contains(name) && t.metrics[name].is_number()) {
     *value = t.metrics[name].get<double>();
@@ -69,8 +71,8 @@ std::vector<std::string> MetricNames(const std::vector<TrialRecord>& trials) {
         if (v.is_number() && !v.is_boolean() && k != "score") present.insert(k);  // score = the ranking key, a copy
   }
   std::vector<std::string> names;
-  for (const auto& m : kPreferredMetrics)
-    if (present.count(m)) names.push_back(m);
+  for (const MetricInfo& m : Metrics())
+    if (present.count(m.name)) names.push_back(m.name);
   for (const auto& m : present)
     if (std::find(names.begin(), names.end(), m) == names.end()) names.push_back(m);
   return names;
@@ -86,7 +88,9 @@ AgreementReport AnalyzeRun(const RunResults& results, int threads) {
     s.gripper = GripperStem(t.gripper);
     for (const auto& m : names) {
       double v;
-      if (TrialMetric(t, m, &v)) s.metrics[m] = v;
+      if (!TrialMetric(t, m, &v)) continue;
+      const MetricInfo* info = FindMetric(m);
+      s.metrics[m] = info && info->sign < 0 ? -v : v;  // the statistics take larger as better
     }
     s.held_all = t.held_all;
     s.empirical_epsilon = t.empirical_epsilon;

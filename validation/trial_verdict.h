@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/grasp.h"
 #include "sim/trial.h"
 #include "validation/results.h"
 #include "validation/statistics.h"
@@ -29,11 +30,17 @@ std::string TrialOutcome(const TrialRecord& t);
 // sheet cell that shows it has the trial's outcome in its caption and in its picture's frame.
 int DecidingSnapshot(const TrialRecord& t);
 
+// The planner's prediction for a trial of `grasp`, the one writer of a record's analytic fields:
+// predicted_force_closure, epsilon, and metrics = every metric of planner/metrics.h plus
+// "score" (the ranking key the grasp was chosen by).
+void RecordPrediction(const GraspCandidate& grasp, TrialRecord* t);
+
 // Analytic metric of a trial by name ("epsilon" falls back to TrialRecord::epsilon).
 bool TrialMetric(const TrialRecord& t, const std::string& name, double* value);
 
-// Metric names present in the trials: epsilon, epsilon_inf, volume, sigma_min,
-// facet_centrality first (those present), then any other numeric metric alphabetically.
+// Metric names present in the trials: the metrics of planner/metrics.h first, in its order
+// (those present), then any other numeric metric alphabetically ("score" is not one: it is a
+// copy of the ranking metric).
 std::vector<std::string> MetricNames(const std::vector<TrialRecord>& trials);
 
 // The agreement analysis of a run's trials (per object = per object name), bootstrapped on

@@ -21,6 +21,7 @@
 #include "validation/results_folder.h"
 #include "validation/suite.h"
 #include "validation/trials_jsonl.h"
+#include "validation/trial_verdict.h"
 
 namespace graspcheck {
 namespace {
@@ -33,8 +34,7 @@ TrialRecord ErrorRecord(const ValidationJob& job, const GraspCandidate& g, const
   r.gripper = job.gripper ? job.gripper->profile.name : "";
   r.grasp_id = g.id;
   r.component = g.component;
-  r.predicted_force_closure = g.quality.force_closure;
-  r.epsilon = g.quality.epsilon;
+  RecordPrediction(g, &r);
   r.error = error;
   return r;
 }
@@ -317,6 +317,7 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
         }
         std::vector<SimState> states;
         rec = RunTrial(*ctx, g, job.protocols, &states);
+        RecordPrediction(g, &rec);
         if (presets) rec.presets = presets->Run(g, rec);
         rec.states = std::move(states);
         ran = true;

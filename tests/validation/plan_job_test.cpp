@@ -20,6 +20,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+ProtocolResult Result(const std::string& protocol, Outcome outcome) {
+  ProtocolResult r;
+  r.protocol = protocol;
+  r.outcome = outcome;
+  return r;
+}
+
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/plan_job_test_" + name;
   EXPECT_TRUE(WriteFileAtomic(path, text).ok());
@@ -125,11 +132,11 @@ TEST(ValidateSummaryTest, CountsOutcomesAgainstThePrediction) {
   std::vector<TrialRecord> records(4);
   records[0].predicted_force_closure = true;
   records[0].held_all = true;
-  records[0].protocols = {{"close", Outcome::kHeld}, {"shake", Outcome::kHeld}};
+  records[0].protocols = {Result("close", Outcome::kHeld), Result("shake", Outcome::kHeld)};
   records[1].predicted_force_closure = true;
-  records[1].protocols = {{"close", Outcome::kHeld}, {"shake", Outcome::kDropped}};
+  records[1].protocols = {Result("close", Outcome::kHeld), Result("shake", Outcome::kDropped)};
   records[2].held_all = true;
-  records[2].protocols = {{"close", Outcome::kHeld}};
+  records[2].protocols = {Result("close", Outcome::kHeld)};
   records[3].error = "could not run";  // counted nowhere in the 2x2
   const OutcomeCounts c = CountOutcomes(records);
   EXPECT_EQ(c.fc_held, 1);

@@ -118,7 +118,7 @@ int RunPlanCommand(const std::vector<std::string>& argv) {
   std::printf("plan: %s with %s: %d candidates, contacts failed %d, collision failed %d, %s, force closure failed %d, "
               "feasible %d; best %s %.6g; %.3f s -> %s\n",
               info.object.name.c_str(), out->gripper_name.c_str(), c.generated, c.contacts_failed, c.collision_failed,
-              reach.c_str(), c.force_closure_failed, c.feasible, r.params.ranking_metric.c_str(), best, info.seconds,
+              reach.c_str(), c.force_closure_failed, c.feasible, MetricName(r.params.ranking_metric), best, info.seconds,
               out->out_path.c_str());
   if (out->gripper_too_small)
     return Fail(kExitFailure, "gripper_too_small: " + out->gripper_name + " cannot close on " + info.object.name +

@@ -17,6 +17,7 @@
 #include "planner/gripper.h"
 #include "planner/mass_properties_robust.h"
 #include "planner/mesh_io.h"
+#include "planner/metrics.h"
 #include "planner/plan.h"
 #include "planner/quality.h"
 #include "planner/quality_input.h"
@@ -205,7 +206,8 @@ py::dict PyDefaults() {
 py::dict CandidateColumns(const std::vector<GraspCandidate>& cs) {
   std::vector<Eigen::Isometry3d> X;
   std::vector<int> id, rank, component;
-  std::vector<double> opening, score, epsilon, epsilon_inf, volume, sigma_min, facet_centrality;
+  std::vector<double> opening, score;
+  std::vector<std::vector<double>> metric(Metrics().size());
   std::vector<bool> force_closure, feasible, geometric_ok;
   std::vector<std::string> contacts, collision, reachability, fc, reason;
   std::vector<int> num_contacts;
@@ -216,11 +218,7 @@ py::dict CandidateColumns(const std::vector<GraspCandidate>& cs) {
     component.push_back(c.component);
     opening.push_back(c.opening);
     score.push_back(c.score);
-    epsilon.push_back(c.quality.epsilon);
-    epsilon_inf.push_back(c.quality.epsilon_inf);
-    volume.push_back(c.quality.volume);
-    sigma_min.push_back(c.quality.sigma_min);
-    facet_centrality.push_back(c.quality.facet_centrality);
+    for (size_t m = 0; m < Metrics().size(); ++m) metric[m].push_back(c.quality.*Metrics()[m].value);
     force_closure.push_back(c.quality.force_closure);
     feasible.push_back(c.filters.feasible());
     geometric_ok.push_back(c.filters.geometric_ok());
@@ -238,11 +236,7 @@ py::dict CandidateColumns(const std::vector<GraspCandidate>& cs) {
   d["component"] = Column(component);
   d["opening"] = Column(opening);
   d["score"] = Column(score);
-  d["epsilon"] = Column(epsilon);
-  d["epsilon_inf"] = Column(epsilon_inf);
-  d["volume"] = Column(volume);
-  d["sigma_min"] = Column(sigma_min);
-  d["facet_centrality"] = Column(facet_centrality);
+  for (size_t m = 0; m < Metrics().size(); ++m) d[Metrics()[m].name] = Column(metric[m]);
   d["force_closure"] = Bools(force_closure);
   d["feasible"] = Bools(feasible);
   d["geometric_ok"] = Bools(geometric_ok);
