@@ -88,7 +88,9 @@ TEST(SettingsTest, DefaultsAgreeWithTheStructsTheyDocument) {
   EXPECT_EQ(suite.bootstrap_samples, settings::kBootstrapSamples.default_value);
   EXPECT_EQ(suite.reliability_bins, settings::kReliabilityBins.default_value);
   for (const auto& s : AllIntSettings()) {
-    if (s.default_value >= s.min) EXPECT_TRUE(CheckSetting(s, s.default_value, s.key).ok()) << s.key;
+    if (s.default_value >= s.min) {
+      EXPECT_TRUE(CheckSetting(s, s.default_value, s.key).ok()) << s.key;
+    }
   }
 }
 
