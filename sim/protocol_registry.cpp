@@ -103,9 +103,7 @@ Disturbance ReadStandard(const nlohmann::json& j, const std::string& where) {
       const std::string name = where + ".protocols[" + std::to_string(i) + "]";
       if (!v[i].is_string()) throw StrictJsonError(name + " must be a string");
       const std::string s = v[i].get<std::string>();
-      static const std::vector<std::string> known = {"close", "gravity6", "shake", "wrench", "lift"};
-      if (std::find(known.begin(), known.end(), s) == known.end())
-        throw StrictJsonError(name + " must be one of " + Join(known) + " (got \"" + s + "\")");
+      if (!FindProtocol(s)) throw StrictJsonError(name + " must be one of " + Join(AllProtocols()) + " (got \"" + s + "\")");
       p.protocols.push_back(s);
     }
   }

@@ -1,7 +1,11 @@
-// The disturbance kinds that protocol presets (sim/preset.h) are made of: each kind is a typed
-// parameter struct, a strict JSON reader and a run function, listed once in the table of
-// sim/protocol_registry.cpp. Units: SI; directions are in the world frame W (= the object frame
-// at the start of the trial). Format and semantics: docs/protocols.md, "Presets".
+// Two registries, each listed once:
+// - the trial's protocols (close, gravity6, shake, wrench, lift): name, documentation, parameters
+//   and run function, in the table of sim/simulate.cpp beside the run functions
+//   (docs/protocols.md, "Protocols");
+// - the disturbance kinds that protocol presets (sim/preset.h) are made of: each kind is a typed
+//   parameter struct, a strict JSON reader and a run function, listed once in the table of
+//   sim/protocol_registry.cpp (docs/protocols.md, "Presets").
+// Units: SI; directions are in the world frame W (= the object frame at the start of the trial).
 #pragma once
 
 #include <memory>
@@ -13,8 +17,46 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/error.h"
+#include "sim/sim_params.h"
+#include "sim/trial.h"
 
 namespace graspcheck {
+
+// ---- The trial's protocols ----------------------------------------------------------------
+// RunTrial, CheckProtocols, AllProtocols, StandardProtocols, SimParams::ToJson, the suite's
+// "protocols" and "sim" keys, the CLI's help and the presets' "standard" kind iterate over
+// Protocols(). A new protocol is its parameter struct in SimParams, its run function and row in
+// sim/simulate.cpp, and its test.
+
+// A suite "sim" key that sets one of a protocol's parameters (docs/suite.md).
+struct ProtocolParameter {
+  const char* key;   // the suite key: "gravity6_hold_time"
+  const char* unit;  // "" when dimensionless or a name
+  const char* doc;
+  // Sets it from the suite's value. Errors: kInvalidArgument naming "suite sim.KEY".
+  Status (*set)(const nlohmann::json& value, SimParams* params);
+};
+
+// What a run function gets (the settled grasp, the trial's record, where states go); defined in
+// sim/simulate.cpp.
+struct ProtocolRun;
+
+struct ProtocolInfo {
+  const char* name;  // the key in every record, list and flag value
+  const char* doc;   // one line, as docs/protocols.md states it
+  bool standard;     // one of StandardProtocols() (validate's default set, the "standard" preset's)
+  nlohmann::json (*params)(const SimParams&);       // its parameters, as every record gives them
+  std::vector<ProtocolParameter> suite_parameters;  // its suite "sim" keys
+  // Runs it from the settled grasp. nullptr for close, which RunTrial always runs first.
+  ProtocolResult (*run)(const ProtocolRun&);
+};
+
+// Every protocol, in the order trials run and record them; close first.
+const std::vector<ProtocolInfo>& Protocols();
+// nullptr for a name that is not a protocol.
+const ProtocolInfo* FindProtocol(const std::string& name);
+
+// ---- The presets' disturbance kinds -------------------------------------------------------
 
 // Constant forces on the object's COM: factor x m x 9.81 N along direction_W (normalised).
 struct ForceSegment {
@@ -54,7 +96,7 @@ struct PalmPathProtocol {
 // Today's graspcheck protocols (docs/protocols.md): not simulated again, read from the trial's
 // own record; the preset is held when every listed protocol held.
 struct StandardProtocol {
-  std::vector<std::string> protocols = {"close", "gravity6", "shake"};
+  std::vector<std::string> protocols = StandardProtocols();
 };
 
 using DisturbanceParams = std::variant<ForceProtocol, GravityProtocol, PalmPathProtocol, StandardProtocol>;

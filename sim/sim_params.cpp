@@ -1,5 +1,7 @@
 #include "sim/sim_params.h"
 
+#include "sim/protocol_registry.h"
+
 namespace graspcheck {
 namespace {
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -92,19 +94,9 @@ nlohmann::json LiftParams::ToJson() const {
 }
 
 nlohmann::json SimParams::ToJson() const {
-  return {{"world", world.ToJson()},     {"material", material.ToJson()}, {"outcome", outcome.ToJson()},
-          {"close", close.ToJson()},     {"gravity6", gravity6.ToJson()}, {"shake", shake.ToJson()},
-          {"wrench", wrench.ToJson()},   {"lift", lift.ToJson()}};
-}
-
-const std::vector<std::string>& AllProtocols() {
-  static const std::vector<std::string> all = {"close", "gravity6", "shake", "wrench", "lift"};
-  return all;
-}
-
-const std::vector<std::string>& StandardProtocols() {
-  static const std::vector<std::string> standard = {"close", "gravity6", "shake"};
-  return standard;
+  nlohmann::json j = {{"world", world.ToJson()}, {"material", material.ToJson()}, {"outcome", outcome.ToJson()}};
+  for (const ProtocolInfo& p : Protocols()) j[p.name] = p.params(*this);
+  return j;
 }
 
 }  // namespace graspcheck

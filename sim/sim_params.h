@@ -169,12 +169,12 @@ struct SimParams {
   WrenchParams wrench;
   LiftParams lift;
   bool record_states = true;          // SimState at the end of close and of each protocol
-  nlohmann::json ToJson() const;      // everything, for TrialRecord::sim_params
+  nlohmann::json ToJson() const;      // everything, for TrialRecord::sim_params (a section per protocol)
 };
 
-// Protocol names in their canonical order.
+// Protocol names in their canonical order (the registry's, sim/protocol_registry.h).
 const std::vector<std::string>& AllProtocols();
-// The standard set: close, gravity6, shake.
+// The standard set (the registry's rows marked standard): close, gravity6, shake.
 const std::vector<std::string>& StandardProtocols();
 
 }  // namespace graspcheck

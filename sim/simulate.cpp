@@ -776,6 +776,98 @@ ProtocolResult RunWrench(const SimContext& ctx, const Settled& s, double* empiri
 
 }  // namespace
 
+// What a protocol's run function gets (sim/protocol_registry.h).
+struct ProtocolRun {
+  const SimContext& ctx;
+  const Settled& settled;
+  TrialRecord* record;             // the trial's record: a protocol may add to it (empirical epsilon)
+  std::vector<SimState>* states;   // or null
+};
+
+namespace {
+
+// A suite "sim" number (docs/suite.md).
+Status SuiteNumber(const nlohmann::json& v, const char* key, double* x) {
+  if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, std::string("suite sim.") + key + " must be a number");
+  *x = v.get<double>();
+  return Ok{};
+}
+
+Status SetCloseRule(const nlohmann::json& v, SimParams* p) {
+  if (!v.is_string() || (v != "settled" && v != "strict"))
+    return MakeError(ErrorCode::kInvalidArgument, "suite sim.close_rule must be \"settled\" or \"strict\"");
+  p->close.rule = v.get<std::string>();
+  return Ok{};
+}
+
+Status SetGravity6HoldTime(const nlohmann::json& v, SimParams* p) {
+  return SuiteNumber(v, "gravity6_hold_time", &p->gravity6.hold_time);
+}
+
+Status SetShakeDuration(const nlohmann::json& v, SimParams* p) {
+  return SuiteNumber(v, "shake_duration", &p->shake.duration);
+}
+
+Status SetWrenchDirections(const nlohmann::json& v, SimParams* p) {
+  double x = 0;
+  if (auto st = SuiteNumber(v, "wrench_directions", &x); !st.ok()) return st;
+  p->wrench.directions = static_cast<int>(x);
+  return Ok{};
+}
+
+}  // namespace
+
+// The registry: every protocol of a trial, listed once, in the order trials run them.
+const std::vector<ProtocolInfo>& Protocols() {
+  static const std::vector<ProtocolInfo> table = {
+      {"close", "the fingers close on the weightless object and the grasp settles; every other protocol branches from it",
+       true, [](const SimParams& p) { return p.close.ToJson(); },
+       {{"close_rule", "", "how close is judged: \"settled\" (default) or \"strict\" (the rule before issue 13)", SetCloseRule}},
+       nullptr},
+      {"gravity6", "gravity along +x, -x, +y, -y, +z, -z of the world in turn, each a branch; the worst verdict", true,
+       [](const SimParams& p) { return p.gravity6.ToJson(); },
+       {{"gravity6_hold_time", "s", "time per direction", SetGravity6HoldTime}},
+       [](const ProtocolRun& r) { return RunGravity6(r.ctx, r.settled, r.states); }},
+      {"shake", "the palm shakes in translation and rotation on all axes at once under gravity", true,
+       [](const SimParams& p) { return p.shake.ToJson(); },
+       {{"shake_duration", "s", "length of the shake", SetShakeDuration}},
+       [](const ProtocolRun& r) { return RunShake(r.ctx, r.settled, r.states); }},
+      {"wrench", "ramped wrenches along 6-D directions until the grasp breaks: the empirical epsilon", false,
+       [](const SimParams& p) { return p.wrench.ToJson(); },
+       {{"wrench_directions", "", "unit directions in the 6-D wrench space", SetWrenchDirections}},
+       [](const ProtocolRun& r) { return RunWrench(r.ctx, r.settled, &r.record->empirical_epsilon, r.states); }},
+      {"lift", "the palm lifts the object along +z of the world under gravity, then holds it", false,
+       [](const SimParams& p) { return p.lift.ToJson(); }, {},
+       [](const ProtocolRun& r) { return RunLift(r.ctx, r.settled, r.states); }},
+  };
+  return table;
+}
+
+const ProtocolInfo* FindProtocol(const std::string& name) {
+  for (const ProtocolInfo& p : Protocols())
+    if (name == p.name) return &p;
+  return nullptr;
+}
+
+const std::vector<std::string>& AllProtocols() {
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> v;
+    for (const ProtocolInfo& p : Protocols()) v.push_back(p.name);
+    return v;
+  }();
+  return all;
+}
+
+const std::vector<std::string>& StandardProtocols() {
+  static const std::vector<std::string> standard = [] {
+    std::vector<std::string> v;
+    for (const ProtocolInfo& p : Protocols())
+      if (p.standard) v.push_back(p.name);
+    return v;
+  }();
+  return standard;
+}
+
 Expected<double> TimeBareStepping(const SimContext& ctx, const GraspCandidate& grasp, int steps) {
   Settled settled;
   ProtocolResult close = RunClose(ctx, grasp, FingerDrives(ctx, grasp), &settled, nullptr);
@@ -813,9 +905,11 @@ void StartSettledBranch(BulletWorld& w, const SimContext& ctx, const SettledGras
 
 Status CheckProtocols(const std::vector<std::string>& protocols) {
   for (const auto& p : protocols)
-    if (std::find(AllProtocols().begin(), AllProtocols().end(), p) == AllProtocols().end())
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "unknown protocol '" + p + "' (known: close, gravity6, shake, wrench, lift)");
+    if (!FindProtocol(p)) {
+      std::string known;
+      for (const std::string& name : AllProtocols()) known += (known.empty() ? "" : ", ") + name;
+      return MakeError(ErrorCode::kInvalidArgument, "unknown protocol '" + p + "' (known: " + known + ")");
+    }
   return Ok{};
 }
 
@@ -857,21 +951,15 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
   ProtocolResult close = RunClose(ctx, grasp, drives, &settled, states);
   const bool ok = close.outcome == Outcome::kHeld;
   rec.protocols.push_back(close);
-  for (const std::string& name : AllProtocols()) {
-    if (name == "close" || std::find(protocols.begin(), protocols.end(), name) == protocols.end()) continue;
+  for (const ProtocolInfo& p : Protocols()) {
+    if (!p.run || std::find(protocols.begin(), protocols.end(), p.name) == protocols.end()) continue;
     ProtocolResult r;
     if (!ok) {
-      r.protocol = name;
+      r.protocol = p.name;
       r.outcome = Outcome::kNotRun;
       r.detail = "close did not hold";
-    } else if (name == "gravity6") {
-      r = RunGravity6(ctx, settled, states);
-    } else if (name == "shake") {
-      r = RunShake(ctx, settled, states);
-    } else if (name == "wrench") {
-      r = RunWrench(ctx, settled, &rec.empirical_epsilon, states);
-    } else if (name == "lift") {
-      r = RunLift(ctx, settled, states);
+    } else {
+      r = p.run({ctx, settled, &rec, states});
     }
     rec.protocols.push_back(r);
   }

@@ -17,6 +17,7 @@
 #include "render/figures.h"
 #include "render/renderer.h"
 #include "render/snapshots.h"
+#include "sim/protocol_registry.h"
 #include "sim/simulate.h"
 #include "validation/preset_files.h"
 #include "validation/results.h"
@@ -52,14 +53,17 @@ struct UnitState {
   mutable std::map<int, Image> sheet_frames;
 };
 
-// Suite "sim" overrides, by name (docs/suite.md); anything else is an error.
+// Suite "sim" overrides, by name (docs/suite.md): the world's and material's here, each
+// protocol's from its row of the registry (sim/protocol_registry.h); anything else is an error.
 Status ApplySimOverrides(const nlohmann::json& j, SimParams* p) {
   if (!j.is_object()) return MakeError(ErrorCode::kInvalidArgument, "suite \"sim\" must be an object");
   for (const auto& [k, v] : j.items()) {
-    if (k == "close_rule") {  // "settled" (default) or "strict" (before issue 13; docs/protocols.md)
-      if (!v.is_string() || (v != "settled" && v != "strict"))
-        return MakeError(ErrorCode::kInvalidArgument, "suite sim.close_rule must be \"settled\" or \"strict\"");
-      p->close.rule = v.get<std::string>();
+    const ProtocolParameter* parameter = nullptr;
+    for (const ProtocolInfo& protocol : Protocols())
+      for (const ProtocolParameter& q : protocol.suite_parameters)
+        if (k == q.key) parameter = &q;
+    if (parameter) {
+      if (auto st = parameter->set(v, p); !st.ok()) return st;
       continue;
     }
     if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, "suite sim." + k + " must be a number");
@@ -69,9 +73,6 @@ Status ApplySimOverrides(const nlohmann::json& j, SimParams* p) {
     else if (k == "density") p->material.density = x;
     else if (k == "friction") p->material.friction = x;
     else if (k == "grip_force") p->material.grip_force = x;
-    else if (k == "wrench_directions") p->wrench.directions = static_cast<int>(x);
-    else if (k == "gravity6_hold_time") p->gravity6.hold_time = x;
-    else if (k == "shake_duration") p->shake.duration = x;
     else return MakeError(ErrorCode::kInvalidArgument, "unknown suite sim parameter '" + k + "' (docs/suite.md)");
   }
   return Ok{};

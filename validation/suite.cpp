@@ -7,6 +7,7 @@
 #include <set>
 
 #include "planner/file_io.h"
+#include "sim/simulate.h"
 #include "validation/preset_files.h"
 
 namespace graspcheck {
@@ -214,6 +215,7 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   } catch (const nlohmann::json::exception& e) {
     return MakeError(ErrorCode::kInvalidArgument, std::string("suite has a value of the wrong type: ") + e.what());
   }
+  if (auto st = CheckProtocols(s.protocols); !st.ok()) return MakeError(st.error().code, "suite protocols: " + st.error().message);
   if (s.objects.empty()) return MakeError(ErrorCode::kInvalidArgument, "suite lists no objects");
   if (s.grippers.empty()) return MakeError(ErrorCode::kInvalidArgument, "suite lists no grippers");
   if (s.grasps_per_object < 1) return MakeError(ErrorCode::kInvalidArgument, "grasps_per_object must be >= 1");

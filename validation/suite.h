@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/error.h"
+#include "sim/sim_params.h"
 
 namespace graspcheck {
 
@@ -29,7 +30,7 @@ struct Suite {
   int candidates = 200;                  // frames sampled per planning target
   std::string strategy = "exhaustive";   // decomposition loop strategy (planner/plan_loop.h)
   nlohmann::json planner = nlohmann::json::object();  // further planner / decomposition options
-  std::vector<std::string> protocols = {"close", "gravity6", "shake", "wrench", "lift"};
+  std::vector<std::string> protocols = AllProtocols();  // names from the registry (sim/protocol_registry.h)
   nlohmann::json sim = nlohmann::json::object();      // simulation parameter overrides
   // Protocol presets run on every grasp besides the protocols (bundled names or preset file
   // paths, resolved against the suite's folder; docs/protocols.md). Empty: none.

@@ -47,6 +47,15 @@ TEST(Suite, BadSuitesGetNamedErrors) {
   EXPECT_EQ(write("{\"grasps_per_object\": 0}").error().code, ErrorCode::kInvalidArgument);
   EXPECT_EQ(write("{\"seed\": \"x\"}").error().code, ErrorCode::kInvalidArgument);
   EXPECT_EQ(LoadSuite(dir + "/missing.json", kAssets).error().code, ErrorCode::kFileNotFound);
+  // Protocol names are the registry's (sim/protocol_registry.h); the error names the known ones.
+  auto protocol = write("{\"protocols\": [\"close\", \"gravity\"]}");
+  ASSERT_FALSE(protocol.ok());
+  EXPECT_EQ(protocol.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(protocol.error().message.find("suite protocols: unknown protocol 'gravity' (known: close, gravity6, shake, "
+                                          "wrench, lift)"),
+            std::string::npos)
+      << protocol.error().message;
+  EXPECT_TRUE(write("{\"protocols\": [\"lift\", \"close\"]}").ok());
   auto ok = write("{\"objects\": [{\"mesh\": \"m.stl\", \"units\": \"mm\"}], \"grippers\": [\"parallel_jaw\"]}");
   ASSERT_TRUE(ok.ok());
   EXPECT_DOUBLE_EQ(ok->objects[0].scale, 0.001);

@@ -6,6 +6,7 @@
 #include "planner/file_io.h"
 #include "planner/strings.h"
 #include "render/snapshots.h"
+#include "sim/protocol_registry.h"
 #include "sim/simulate.h"
 #include "planner/mesh_io.h"
 #include "validation/cli/command.h"
@@ -26,6 +27,19 @@ constexpr const char* kAbout =
     "the object frame (docs/grasps_format.md), which then needs --object and --gripper.\n"
     "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).";
 
+// The protocols as the help lists them, from the registry (sim/protocol_registry.h).
+std::string ProtocolNames() {
+  std::string names;
+  for (const std::string& p : AllProtocols()) names += (names.empty() ? "" : ", ") + p;
+  return names;
+}
+
+std::string About() {
+  std::string about = std::string(kAbout) + "\nProtocols (docs/protocols.md), run in this order:";
+  for (const ProtocolInfo& p : Protocols()) about += std::string("\n  ") + p.name + ": " + p.doc;
+  return about;
+}
+
 // Trials simulated before their snapshots are drawn in a row (ValidateOptions::after_trial_batch).
 constexpr int kSnapshotBatch = 8;
 
@@ -38,10 +52,10 @@ int RunValidate(const std::vector<std::string>& argv) {
   int jobs = static_cast<int>(settings::kJobs.default_value);
   bool resume = false, snapshots = false;
   in.collision = "acd";
-  Parser p("validate", kAbout);
+  Parser p("validate", About());
   p.Positional("GRASPS", &in.grasps_path, "grasps.json from plan, or another planner's JSON/CSV");
   p.Text("-o,--out", &out, "output folder (required)", "DIR");
-  p.Text("-p,--protocols", &protocol_list, std::string("comma-separated protocols [default ") +
+  p.Text("-p,--protocols", &protocol_list, "comma-separated protocols, of " + ProtocolNames() + " [default " +
                                               settings::kProtocols.default_value + "]", "LIST");
   p.Text("--preset", &preset_list, "comma-separated protocol presets run on every grasp too: bundled names (" +
                                       std::to_string(BundledPresetNames(AssetDirectory()).size()) +
@@ -157,6 +171,6 @@ int RunValidate(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-GRASPCHECK_COMMAND("validate", "simulate grasps in Bullet (close, gravity6, shake, wrench, lift)", RunValidate);
+GRASPCHECK_COMMAND("validate", "simulate grasps in Bullet (" + ProtocolNames() + ")", RunValidate);
 
 }  // namespace graspcheck::cli
