@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "planner/metrics.h"
 #include "validation/trial_verdict.h"
 
 namespace graspcheck {
@@ -244,9 +245,13 @@ std::string PresetAgreementHtml(const nlohmann::json& a) {
   h << "</table>\n<h3>ROC-AUC of each metric under each preset</h3><table><tr><th>metric</th>";
   for (const auto& n : names) h << "<th>" << n << "</th>";
   h << "<th>best preset</th></tr>\n";
-  std::set<std::string> metric_names;
+  std::set<std::string> present;
   for (const auto& n : names)
-    for (const auto& [m, v] : a["metrics"][n].items()) metric_names.insert(m);
+    for (const auto& [m, v] : a["metrics"][n].items()) present.insert(m);
+  std::vector<std::string> metric_names;  // the registry's order (planner/metrics.h), then any other
+  for (const MetricInfo& m : Metrics())
+    if (present.erase(m.name)) metric_names.push_back(m.name);
+  metric_names.insert(metric_names.end(), present.begin(), present.end());
   for (const auto& m : metric_names) {
     h << "<tr><td>" << m << "</td>";
     for (const auto& n : names)
