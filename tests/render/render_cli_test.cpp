@@ -43,6 +43,18 @@ TEST(RenderCli, DecompositionFromAMeshAndGripper) {
                      " --width 200 --height 150 --supersample 1 --view front");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("components"), std::string::npos);
+  // The same decomposition as `decompose` with its defaults (one table: planner/settings.h): the
+  // same concavity limit ("lambda 0.00131 m" against "lambda 1.31 mm"; 0.0026 m before).
+  const CliRun d = Graspcheck("decompose " + Asset("objects/u_bracket.obj") + " --out " + Out("dec_parts"));
+  ASSERT_EQ(d.code, 0) << d.out;
+  const auto number_after = [](const std::string& text, const std::string& key) {
+    const size_t at = text.find(key);
+    return at == std::string::npos ? -1.0 : std::atof(text.c_str() + at + key.size());
+  };
+  const double lambda_m = number_after(r.out, "components (lambda "), lambda_mm = number_after(d.out, "(lambda ");
+  ASSERT_GT(lambda_m, 0) << r.out;
+  ASSERT_GT(lambda_mm, 0) << d.out;
+  EXPECT_NEAR(lambda_m * 1000, lambda_mm, 0.01) << r.out << "\n" << d.out;
   r = Graspcheck("render gripper parallel_jaw --opening closed --out " + Out("g.png") + " --width 200 --height 150 --supersample 1");
   EXPECT_EQ(r.code, 0) << r.out;
 }

@@ -78,7 +78,7 @@ struct RenderArgs {
   bool transparent = false, no_shadows = false, no_ground = false, no_hulls = false;
   double hull_alpha = 0.22;
   double lambda = 0;
-  int max_parts = 16;
+  int max_parts = static_cast<int>(settings::kMaxParts.default_value);  // decompose's (planner/settings.h)
   std::string opening = "open";
   bool profile_marks = false;  // render gripper --axes
   int index = 0;
@@ -116,7 +116,7 @@ void DeclareFlags(const std::string& kind, Parser& p, RenderArgs& a) {
     p.Flag("--no-hulls", &a.no_hulls, "components only");
     p.Real("--hull-alpha", {"hull_alpha", a.hull_alpha, 0.0, false, 1.0, "", "hull shell opacity"}, &a.hull_alpha);
     p.Real("--lambda", settings::kLambda, &a.lambda);
-    p.Int("--max-parts", settings::kMaxParts, &a.max_parts, "components at most [1..4096; default 16]");
+    p.Int("--max-parts", settings::kMaxParts, &a.max_parts);
   }
   if (kind == "gripper") {
     p.Text("--opening", &a.opening, "open, closed or a fraction 0..1 [default open]", "open|closed|F");
@@ -258,7 +258,7 @@ int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a
     if (!mesh) return InputError(mesh.error());
     AcdParams params;
     params.lambda = a.lambda;
-    params.lambda_rel = a.lambda_given ? 0.0 : 0.02;
+    params.lambda_rel = a.lambda_given ? 0.0 : settings::kLambdaRel.default_value;  // as decompose
     params.max_parts = a.max_parts;
     auto d = DecomposeConvex(**mesh, params);
     if (!d) return InputError(d.error());
