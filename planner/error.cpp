@@ -20,10 +20,37 @@ const char* ErrorCodeName(ErrorCode code) {
     case ErrorCode::kSimulationFailed: return "simulation_failed";
     case ErrorCode::kRenderFailed: return "render_failed";
     case ErrorCode::kIoError: return "io_error";
+    case ErrorCode::kSchemaViolation: return "schema_violation";
+    case ErrorCode::kLimitExceeded: return "limit_exceeded";
     case ErrorCode::kInternal: return "internal";
     case ErrorCode::kInvalidPreset: return "invalid_preset";
   }
   return "unknown";
+}
+
+const std::vector<ErrorCode>& AllErrorCodes() {
+  static const std::vector<ErrorCode> all = {
+      ErrorCode::kFileNotFound,     ErrorCode::kUnreadableFormat, ErrorCode::kEmptyMesh,
+      ErrorCode::kNonFiniteValue,   ErrorCode::kZeroVolume,       ErrorCode::kNonManifold,
+      ErrorCode::kOpenMesh,         ErrorCode::kInvalidUrdf,      ErrorCode::kInvalidProfile,
+      ErrorCode::kInvalidArgument,  ErrorCode::kInvalidScene,     ErrorCode::kGripperTooSmall,
+      ErrorCode::kNoGrasp,          ErrorCode::kSimulationFailed, ErrorCode::kRenderFailed,
+      ErrorCode::kIoError,          ErrorCode::kSchemaViolation,  ErrorCode::kLimitExceeded,
+      ErrorCode::kInternal};
+  return all;
+}
+
+int ExitCodeFor(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kInvalidArgument:
+    case ErrorCode::kSchemaViolation:
+    case ErrorCode::kLimitExceeded: return 2;
+    case ErrorCode::kGripperTooSmall:
+    case ErrorCode::kNoGrasp: return 1;
+    case ErrorCode::kIoError: return 4;
+    case ErrorCode::kInternal: return 70;
+    default: return 3;
+  }
 }
 
 std::string Error::ToString() const { return std::string(ErrorCodeName(code)) + ": " + message; }

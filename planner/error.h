@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace graspcheck {
 
@@ -25,12 +26,22 @@ enum class ErrorCode {
   kSimulationFailed,  // Bullet world could not be built
   kRenderFailed,      // OSMesa context, framebuffer or PNG failure
   kIoError,           // cannot write an output file
+  kSchemaViolation,   // a JSON input has a wrong type, an out-of-range value, an unknown or duplicate key
+  kLimitExceeded,     // an input or a request is beyond a documented resource limit (docs/errors.md)
   kInternal,          // a broken internal invariant reached the API boundary
   kInvalidPreset,     // a protocol preset file is malformed (unknown field, wrong type, out of range)
 };
 
 // Stable lower-case name, used in JSON output and CLI messages.
 const char* ErrorCodeName(ErrorCode code);
+
+// Every code, in declaration order (for the table in docs/errors.md and its test).
+const std::vector<ErrorCode>& AllErrorCodes();
+
+// The exit code the graspcheck tool gives for an error of this code (docs/errors.md):
+// 2 the request is invalid (a value, a schema, a limit), 3 an input file is unusable,
+// 4 an output cannot be written, 70 an internal error.
+int ExitCodeFor(ErrorCode code);
 
 struct Error {
   ErrorCode code;

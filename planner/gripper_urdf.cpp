@@ -26,6 +26,7 @@
 
 #include "planner/file_io.h"
 #include "planner/gripper.h"
+#include "planner/json_util.h"
 #include "planner/mesh_io.h"
 #include "planner/package_path.h"
 #include "planner/primitives.h"
@@ -73,12 +74,18 @@ std::string ResolveUri(const std::string& uri, const std::string& base_dir,
       *why = "malformed package URI '" + uri + "'";
       return "";
     }
+    // The path inside the package may not climb out of it ("package://pkg/../../etc/x").
+    const fs::path rel = fs::path(inside).lexically_normal();
+    if (fs::path(inside).is_absolute() || (!rel.empty() && *rel.begin() == "..")) {
+      *why = "package URI '" + uri + "' leaves its package '" + package + "' (a path inside a package may not climb out of it)";
+      return "";
+    }
     auto folder = FindPackage(package, MakePackageSearchPath(package_paths));
     if (!folder) {
       *why = "cannot resolve '" + uri + "': " + folder.error().message;
       return "";
     }
-    const fs::path candidate = fs::path(*folder) / inside;
+    const fs::path candidate = fs::path(*folder) / rel;
     if (Exists(candidate)) return candidate.lexically_normal().string();
     *why = "cannot resolve '" + uri + "': package '" + package + "' is " + *folder + ", which holds no '" + inside + "'";
     return "";
@@ -128,12 +135,9 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
   if (!text.ok()) {
     return MakeError(text.error().code, "gripper profile '" + path + "' cannot be read: " + text.error().message);
   }
-  json j;
-  try {
-    j = json::parse(text.value());
-  } catch (const json::exception& e) {
-    return ProfileError(path, std::string("not valid JSON: ") + e.what());
-  }
+  Expected<json> parsed = ParseJsonText(text.value(), "gripper profile '" + path + "'", ErrorCode::kInvalidProfile);
+  if (!parsed.ok()) return parsed.error();
+  const json& j = *parsed;
   if (!j.is_object()) return ProfileError(path, "the top level must be a JSON object");
   static const std::set<std::string> kKnown = {
       "name", "urdf", "package_paths", "palm_link", "fingers", "approach_axis", "closing_axis",
@@ -447,6 +451,7 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
   auto xml = ReadFile(profile.urdf_path);
   if (!xml.ok()) return MakeError(xml.error().code, "URDF '" + profile.urdf_path + "': " + xml.error().message);
 
+  if (Status text_ok = CheckUrdfText(xml.value(), profile.urdf_path); !text_ok.ok()) return text_ok.error();
   const UrdfParseResult parsed_urdf = ParseUrdfCaptured(xml.value());
   const urdf::ModelInterfaceSharedPtr& urdf = parsed_urdf.model;
   for (const std::string& w : parsed_urdf.warnings) model.warnings.push_back("urdfdom: " + w);
@@ -475,16 +480,18 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
   // Links in depth-first order from the root, so every joint's parent precedes its child.
   std::vector<urdf::LinkConstSharedPtr> order;
   std::vector<urdf::JointConstSharedPtr> joint_order;
-  std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& link) {
+  // An explicit stack, not recursion: a chain of 100,000 links must not overflow the call stack.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, urdf::JointConstSharedPtr>> pending = {{urdf->getRoot(), nullptr}};
+  while (!pending.empty()) {
+    auto [link, via] = pending.back();
+    pending.pop_back();
+    if (via) joint_order.push_back(via);
     order.push_back(link);
-    for (const auto& joint : link->child_joints) {
-      urdf::LinkConstSharedPtr child = urdf->getLink(joint->child_link_name);
-      if (!child) continue;
-      joint_order.push_back(joint);
-      visit(child);
+    for (auto it = link->child_joints.rbegin(); it != link->child_joints.rend(); ++it) {
+      urdf::LinkConstSharedPtr child = urdf->getLink((*it)->child_link_name);
+      if (child) pending.emplace_back(child, *it);
     }
-  };
-  visit(urdf->getRoot());
+  }
   std::map<std::string, int> link_index;
   for (size_t i = 0; i < order.size(); ++i) link_index[order[i]->name] = static_cast<int>(i);
   model.root_link = 0;

@@ -15,9 +15,12 @@
 
 #include "planner/file_io.h"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include "planner/mesh_header.h"
 
 namespace graspcheck {
 namespace {
@@ -386,9 +389,41 @@ bool ReadPlainObj(const std::string& text, TriangleMesh* mesh, size_t* skipped) 
   return true;
 }
 
+// assimp's file access, confined to the mesh's own folder: a glTF buffer, an OBJ material
+// library or any other file a mesh names is opened only when it lies inside that folder
+// (lexically, after resolving "..": a "../" escape is refused, a symlink the user put there is not).
+class ConfinedIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit ConfinedIOSystem(const fs::path& mesh_path)
+      : root_(fs::absolute(mesh_path).lexically_normal().parent_path()) {}
+  bool Exists(const char* file) const override { return Inside(file) && DefaultIOSystem::Exists(file); }
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (!Inside(file)) {
+      refused_.push_back(file);
+      return nullptr;
+    }
+    return DefaultIOSystem::Open(file, mode);
+  }
+  const std::vector<std::string>& refused() const { return refused_; }
+  std::string root() const { return root_.string(); }
+
+ private:
+  bool Inside(const char* file) const {
+    std::error_code ec;
+    const fs::path p = fs::absolute(fs::path(file), ec).lexically_normal();
+    if (ec) return false;
+    const fs::path rel = p.lexically_relative(root_);
+    return !rel.empty() && *rel.begin() != "..";
+  }
+  fs::path root_;
+  mutable std::vector<std::string> refused_;
+};
+
 // Reads any format assimp knows, flattening the node hierarchy with its transforms.
-Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped) {
+Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped, std::vector<std::string>* warnings) {
   Assimp::Importer importer;
+  auto* io = new ConfinedIOSystem(path);  // owned by the importer
+  importer.SetIOHandler(io);
   // Per-face normals, texture coordinates and colours split vertices; remove them so welding
   // sees positions only (assimp would otherwise never join STL corners).
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
@@ -397,7 +432,15 @@ Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped) 
                                                           aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
   // URDF frames are the file's own: do not rotate Z_UP Collada files to Y up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, 0);
+  // The importer's output is validated (face indices inside their mesh, counts consistent)
+  // before any post-processing step trusts it.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  std::string refused;
+  for (const std::string& r : io->refused()) refused += (refused.empty() ? "" : ", ") + r;
+  if (!refused.empty() && (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)))
+    return MakeError(ErrorCode::kUnreadableFormat, "mesh " + path + " refers to files outside its folder " + io->root() +
+                                                       ", which are not opened: " + refused);
+  if (!refused.empty()) warnings->push_back("files outside the mesh's folder were not opened: " + refused);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no scene";
@@ -405,15 +448,24 @@ Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped) 
   }
   // Check coordinates before any post-processing: assimp's vertex joining merges NaN vertices
   // into finite ones and would hide them.
+  size_t vertices = 0, faces = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
+    vertices += mesh->mNumVertices;
+    faces += mesh->mNumFaces;
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        return MakeError(ErrorCode::kNonFiniteValue, "mesh " + path + " has a NaN or infinite coordinate (mesh " +
-                                                         std::to_string(m) + ", vertex " + std::to_string(v) + ")");
+        return MakeError(ErrorCode::kNonFiniteValue,
+                         "mesh " + path + " has a NaN or infinite coordinate (mesh " + std::to_string(m) + ", vertex " +
+                             std::to_string(v) + "; assimp stores single precision, so beyond +-3.4e38 is infinite)");
     }
   }
+  if (vertices > kMaxMeshVertices || faces > kMaxMeshTriangles)
+    return MakeError(ErrorCode::kLimitExceeded, "mesh " + path + " has " + std::to_string(vertices) + " vertices and " +
+                                                    std::to_string(faces) + " faces; the limits are " +
+                                                    std::to_string(kMaxMeshVertices) + " and " +
+                                                    std::to_string(kMaxMeshTriangles));
   scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (!scene || !scene->mRootNode) {
     return MakeError(ErrorCode::kUnreadableFormat, "cannot process mesh " + path + ": " + importer.GetErrorString());
@@ -430,6 +482,28 @@ Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped) 
   return mesh;
 }
 
+// The mesh's size must be one graspcheck's tolerances (weld 1e-9 m, degeneracy, cross
+// products) are meaningful for: a 1e300 m or 1e-300 m object is refused by name, not cleaned
+// into "no triangles".
+Status CheckMeshSize(const TriangleMesh& mesh, const std::string& path) {
+  double max_abs = 0;
+  Aabb box;
+  for (const auto& v : mesh.vertices) {
+    max_abs = std::max(max_abs, v.cwiseAbs().maxCoeff());
+    box.Extend(v);
+  }
+  const double across = mesh.vertices.empty() ? 0 : box.size().maxCoeff();
+  auto refuse = [&](const std::string& what) {
+    return MakeError(ErrorCode::kLimitExceeded,
+                     "mesh " + path + " " + what + "; graspcheck handles objects " + Format("%g m", kMinMeshExtent) +
+                         " to " + Format("%g m across", kMaxMeshExtent) + Format(" within %g m of the origin", kMaxMeshCoordinate) +
+                         " (check its units: --units mm or --scale)");
+  };
+  if (max_abs > kMaxMeshCoordinate) return refuse(Format("has coordinates up to %g m", max_abs));
+  if (across > kMaxMeshExtent) return refuse(Format("is %g m across", across));
+  if (across > 0 && across < kMinMeshExtent) return refuse(Format("is only %g m across", across));
+  return Ok{};
+}
 }  // namespace
 
 Expected<double> UnitScale(const std::string& units) {
@@ -586,9 +660,12 @@ Expected<LoadedMesh> LoadMesh(const std::string& path, const LoadOptions& option
   if (!std::isfinite(options.weld_tolerance) || options.weld_tolerance < 0)
     return MakeError(ErrorCode::kInvalidArgument, "weld tolerance must be finite and >= 0");
 
+  if (Status header = CheckMeshHeader(path, size); !header.ok()) return header.error();
+
   LoadedMesh out;
   size_t skipped = 0;
   bool native = false;
+  std::vector<std::string> load_warnings;
   if (LowerExtension(path) == "obj") {
     auto text = ReadFile(path);
     if (!text.ok()) return text.error();
@@ -605,17 +682,24 @@ Expected<LoadedMesh> LoadMesh(const std::string& path, const LoadOptions& option
   if (!native) {
     out.mesh = TriangleMesh{};
     skipped = 0;
-    auto read = ReadWithAssimp(path, &skipped);
+    auto read = ReadWithAssimp(path, &skipped, &load_warnings);
     if (!read.ok()) return read.error();
     out.mesh = std::move(*read);
   }
+  if (out.mesh.triangles.size() > kMaxMeshTriangles || out.mesh.vertices.size() > kMaxMeshVertices)
+    return MakeError(ErrorCode::kLimitExceeded, "mesh " + path + " has " + std::to_string(out.mesh.vertices.size()) +
+                                                    " vertices and " + std::to_string(out.mesh.triangles.size()) +
+                                                    " triangles; the limits are " + std::to_string(kMaxMeshVertices) +
+                                                    " and " + std::to_string(kMaxMeshTriangles));
   for (auto& v : out.mesh.vertices) v *= options.scale;
+  if (Status sized = CheckMeshSize(out.mesh, path); !sized.ok()) return sized.error();
 
   const size_t loaded_vertices = out.mesh.vertices.size();
   out.report = CleanMesh(&out.mesh, options);
   out.report.input_vertices = loaded_vertices;
   out.report.path = path;
   out.report.format = LowerExtension(path);
+  for (const std::string& w : load_warnings) out.report.warnings.push_back(w);
   if (skipped) out.report.warnings.push_back(std::to_string(skipped) + " point or line primitives ignored");
   if (out.mesh.triangles.empty())
     return MakeError(ErrorCode::kEmptyMesh, "mesh " + path + " has no non-degenerate triangles after cleaning");

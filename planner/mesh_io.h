@@ -9,6 +9,15 @@
 
 namespace graspcheck {
 
+// Limits of LoadMesh (docs/errors.md): beyond them a mesh is refused with kLimitExceeded,
+// checked from the file's header (PLY, STL, OFF) before anything is allocated.
+constexpr size_t kMaxMeshVertices = 10'000'000;
+constexpr size_t kMaxMeshTriangles = 10'000'000;
+// m, after scaling: the sizes the weld tolerance and the degeneracy test are meaningful for.
+constexpr double kMinMeshExtent = 1e-6;
+constexpr double kMaxMeshExtent = 1e5;
+constexpr double kMaxMeshCoordinate = 1e6;  // m, largest |coordinate|
+
 struct LoadOptions {
   double scale = 1.0;               // multiplies coordinates (units: mm -> 0.001)
   double weld_tolerance = 1e-9;     // m, after scaling; vertices closer than this are merged
@@ -41,8 +50,10 @@ struct LoadedMesh {
 };
 
 // Loads OBJ, STL (ASCII/binary), PLY, DAE, glTF/GLB and anything else assimp reads; all
-// nodes are flattened with their transforms. Errors: kFileNotFound, kUnreadableFormat,
-// kEmptyMesh, kNonFiniteValue.
+// nodes are flattened with their transforms. Files the mesh refers to (glTF buffers, OBJ
+// materials) are opened only inside the mesh's folder. Errors: kFileNotFound,
+// kUnreadableFormat (also a header that promises more data than the file holds), kEmptyMesh,
+// kNonFiniteValue, kLimitExceeded (the limits above).
 Expected<LoadedMesh> LoadMesh(const std::string& path, const LoadOptions& options = {});
 
 // Cleans a mesh in place: weld, drop degenerate and duplicate faces, fix orientation.

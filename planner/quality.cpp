@@ -46,6 +46,9 @@ Status ValidateInputs(const std::vector<Contact>& contacts, const QualityParams&
   auto bad = [](const std::string& m) { return MakeError(ErrorCode::kInvalidArgument, m); };
   auto nonfinite = [](const std::string& m) { return MakeError(ErrorCode::kNonFiniteValue, m); };
   if (contacts.empty()) return bad("no contacts");
+  if (contacts.size() > kMaxQualityContacts)
+    return MakeError(ErrorCode::kLimitExceeded, std::to_string(contacts.size()) + " contacts, more than the limit of " +
+                                                    std::to_string(kMaxQualityContacts));
   if (!std::isfinite(params.mu)) return nonfinite("mu is not finite");
   if (params.mu < 0) return bad("mu must be >= 0, got " + std::to_string(params.mu));
   if (params.edges < 3 || params.edges > kMaxEdges)
@@ -296,23 +299,25 @@ Expected<GraspQuality> EvaluateGraspQuality(const std::vector<Contact>& contacts
   q.wrench_count = static_cast<int>(set.wrenches.cols());
   if (set.wrenches.cols() > 0) {
     const Eigen::MatrixXd w = set.wrenches;
+    const bool volume = params.compute_volume && w.cols() <= kMaxVolumeWrenches;
     if (params.use_reference_epsilon) {
-      Expected<HullEpsilon> hull = ComputeHullEpsilonQhull(w, params.compute_volume);
+      Expected<HullEpsilon> hull = ComputeHullEpsilonQhull(w, volume);
       if (!hull) return hull.error();
       q.force_closure = hull->origin_inside;
       q.epsilon = hull->epsilon;
-      q.volume = hull->volume;
+      if (volume) q.volume = hull->volume;
     } else {
       Expected<HullEpsilon> fast = ComputeHullEpsilonFast(w);
       if (!fast) return fast.error();
       q.force_closure = fast->origin_inside;
       q.epsilon = fast->epsilon;
-      if (params.compute_volume) {
-        Expected<double> volume = ComputeHullVolumeFast(w);
-        if (!volume) return volume.error();
-        q.volume = *volume;
+      if (volume) {
+        Expected<double> v = ComputeHullVolumeFast(w);
+        if (!v) return v.error();
+        q.volume = *v;
       }
     }
+    q.volume_computed = volume;
     // epsilon_inf is 0 exactly when epsilon is: both sets have the origin inside iff the
     // primitive wrenches positively span R^6.
     if (q.force_closure && params.compute_epsilon_inf) {

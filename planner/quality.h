@@ -28,6 +28,14 @@ enum class ContactModel {
 const char* ContactModelName(ContactModel model);
 Expected<ContactModel> ParseContactModel(const std::string& name);
 
+// Limits of EvaluateGraspQuality (docs/errors.md). More contacts than kMaxQualityContacts is
+// kLimitExceeded. The 6-D hull volume costs ~cubically in the primitive wrench count (measured
+// in docs/errors.md), so it is computed only up to kMaxVolumeWrenches wrenches; beyond that
+// GraspQuality::volume_computed is false and volume 0. A planned grasp has far fewer (2-3
+// contacts x 8-10 generators; a patch model 3 pads x 8 corners x 10).
+constexpr size_t kMaxQualityContacts = 1000;
+constexpr int kMaxVolumeWrenches = 512;
+
 struct QualityParams {
   double mu = 0.5;                    // Coulomb friction coefficient
   int edges = 8;                      // m, friction cone edges
@@ -54,7 +62,8 @@ double DefaultTorqueScale(const TriangleMesh& mesh_O, const Eigen::Vector3d& p_O
 // Every metric for one grasp. `mesh_O` (optional) is the mesh the contacts' triangle indices
 // refer to; without it facet_centrality stays 0 with facet_contacts = 0.
 // Errors: kInvalidArgument (no contacts, rho <= 0, mu < 0, edges < 3, bad triangle index,
-// zero normal, negative patch weight), kNonFiniteValue (NaN/Inf anywhere), kInternal (qhull).
+// zero normal, negative patch weight), kNonFiniteValue (NaN/Inf anywhere), kLimitExceeded
+// (more than kMaxQualityContacts contacts), kInternal (qhull).
 Expected<GraspQuality> EvaluateGraspQuality(const std::vector<Contact>& contacts, const QualityParams& params,
                                             const TriangleMesh* mesh_O = nullptr);
 

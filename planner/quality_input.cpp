@@ -99,7 +99,8 @@ nlohmann::ordered_json QualityReportJson(const QualityInput& in, const GraspQual
   // Every metric; null where it was not computed (switched off, or it needs the mesh the
   // contacts lie on, which is not part of this input).
   for (const MetricInfo& m : Metrics()) {
-    const bool computed = !m.needs_mesh && (!m.enabled || p.*m.enabled);
+    // The volume also only within kMaxVolumeWrenches (volume_computed).
+    const bool computed = !m.needs_mesh && (!m.enabled || p.*m.enabled) && (m.id != Metric::kVolume || q.volume_computed);
     out[m.name] = computed ? nlohmann::ordered_json(q.*m.value) : nlohmann::ordered_json(nullptr);
   }
   out["wrench_count"] = q.wrench_count;

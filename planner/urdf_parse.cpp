@@ -1,5 +1,6 @@
 #include "planner/urdf_parse.h"
 
+#include <cstring>
 #include <exception>
 #include <mutex>
 
@@ -32,7 +33,65 @@ std::string JoinReasons(const std::vector<std::string>& items) {
   return out;
 }
 
+// Position just past the first `end` at or after `from`, or npos.
+size_t After(const std::string& s, size_t from, const char* end) {
+  const size_t k = s.find(end, from);
+  return k == std::string::npos ? k : k + std::strlen(end);
+}
+
 }  // namespace
+
+Status CheckUrdfText(const std::string& xml, const std::string& path) {
+  int depth = 0;
+  size_t i = 0;
+  auto malformed = [&] { return MakeError(ErrorCode::kInvalidUrdf, path + ": unterminated XML markup"); };
+  while ((i = xml.find('<', i)) != std::string::npos) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      if ((i = After(xml, i + 4, "-->")) == std::string::npos) return malformed();
+      continue;
+    }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      if ((i = After(xml, i + 9, "]]>")) == std::string::npos) return malformed();
+      continue;
+    }
+    if (xml.compare(i, 2, "<?") == 0) {
+      if ((i = After(xml, i + 2, "?>")) == std::string::npos) return malformed();
+      continue;
+    }
+    // A tag: scan to its '>' outside quoted attribute values.
+    const bool closing = xml.compare(i, 2, "</") == 0;
+    const bool declaration = xml.compare(i, 2, "<!") == 0;
+    const size_t name_start = i + (closing ? 2 : 1);
+    char quote = 0;
+    int brackets = 0;  // a DOCTYPE's internal subset
+    size_t k = name_start;
+    for (; k < xml.size(); ++k) {
+      const char c = xml[k];
+      if (quote) {
+        if (c == quote) quote = 0;
+        continue;
+      }
+      if (c == '"' || c == '\'') quote = c;
+      else if (c == '[') ++brackets;
+      else if (c == ']') --brackets;
+      else if (c == '>' && brackets <= 0) break;
+    }
+    if (k >= xml.size()) return malformed();
+    const std::string tag = xml.substr(i, k + 1 - i);
+    if (!declaration) {
+      if (tag.compare(closing ? 2 : 1, 6, "xacro:") == 0 || tag.find("${") != std::string::npos)
+        return MakeError(ErrorCode::kInvalidUrdf,
+                         path + " is a xacro file (it has xacro: elements or ${...} expressions), not a URDF: "
+                                "expand it first, e.g. `xacro " + path + " > robot.urdf`, and give that file");
+      if (closing) --depth;
+      else if (xml[k - 1] != '/' && ++depth > kMaxUrdfDepth)
+        return MakeError(ErrorCode::kLimitExceeded, path + ": XML elements nest deeper than " +
+                                                        std::to_string(kMaxUrdfDepth) + " levels");
+    }
+    i = k + 1;
+  }
+  return Ok{};
+}
 
 std::string UrdfParseResult::Reason() const {
   if (!errors.empty()) return JoinReasons(errors);
@@ -42,6 +101,10 @@ std::string UrdfParseResult::Reason() const {
 
 UrdfParseResult ParseUrdfCaptured(const std::string& xml) {
   UrdfParseResult result;
+  if (Status st = CheckUrdfText(xml, "URDF"); !st.ok()) {
+    result.errors.push_back(st.error().message);
+    return result;
+  }
   CaptureHandler capture(&result);
   std::lock_guard<std::mutex> lock(ConsoleBridgeMutex());
   const console_bridge::LogLevel old_level = console_bridge::getLogLevel();

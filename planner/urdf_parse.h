@@ -9,6 +9,8 @@
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
 
+#include "planner/error.h"
+
 namespace graspcheck {
 
 struct UrdfParseResult {
@@ -19,7 +21,16 @@ struct UrdfParseResult {
   std::string Reason() const;
 };
 
-// Parses URDF XML text. Never prints, never throws.
+// Elements nest at most this deep in a URDF (a real one nests 5: robot/link/visual/geometry/mesh).
+constexpr int kMaxUrdfDepth = 64;
+
+// Checks URDF text before any XML parser sees it, by a linear scan: nesting deeper than
+// kMaxUrdfDepth (kLimitExceeded: the XML parser recurses per level), and a xacro file
+// (xacro: elements or ${...} expressions outside comments; kInvalidUrdf, "run xacro first").
+Status CheckUrdfText(const std::string& xml, const std::string& path);
+
+// Parses URDF XML text. Never prints, never throws. Text that fails CheckUrdfText is not
+// parsed (model nullptr, the check's message in errors).
 UrdfParseResult ParseUrdfCaptured(const std::string& xml);
 
 }  // namespace graspcheck

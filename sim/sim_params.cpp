@@ -1,5 +1,8 @@
 #include "sim/sim_params.h"
 
+#include <cmath>
+
+#include "planner/json_util.h"
 #include "sim/protocol_registry.h"
 
 namespace graspcheck {
@@ -97,6 +100,46 @@ nlohmann::json SimParams::ToJson() const {
   nlohmann::json j = {{"world", world.ToJson()}, {"material", material.ToJson()}, {"outcome", outcome.ToJson()}};
   for (const ProtocolInfo& p : Protocols()) j[p.name] = p.params(*this);
   return j;
+}
+
+Status ValidateSimParams(const SimParams& p) {
+  const double dt = p.world.time_step;
+  auto bad = [](const std::string& what) { return MakeError(ErrorCode::kInvalidArgument, "sim parameter " + what); };
+  if (!(dt > 0 && dt <= 0.1)) return bad("world.time_step must be in (0, 0.1] s, got " + std::to_string(dt));
+  if (p.world.solver_iterations < 1) return bad("world.solver_iterations must be >= 1");
+  if (!(p.material.density > 0) && !(p.material.mass_override > 0))
+    return bad("material.density must be > 0 kg/m^3 (or mass_override > 0)");
+  if (p.wrench.directions < 1) return bad("wrench.directions must be >= 1");
+  if (!(p.wrench.ramp_rate > 0) || !(p.wrench.max_magnitude > 0))
+    return bad("wrench.ramp_rate and wrench.max_magnitude must be > 0");
+  const struct { const char* name; double seconds; } durations[] = {
+      {"close.max_close_time", p.close.max_close_time}, {"gravity6.hold_time", p.gravity6.hold_time},
+      {"shake.duration", p.shake.duration},             {"lift.lift_time", p.lift.lift_time},
+      {"lift.hold_time", p.lift.hold_time},
+      {"wrench (max_magnitude / ramp_rate)", p.wrench.max_magnitude / p.wrench.ramp_rate}};
+  for (const auto& d : durations) {
+    if (!(d.seconds > 0) || !(d.seconds / dt <= kMaxProtocolSteps))
+      return bad(std::string(d.name) + " must be > 0 s and at most " + std::to_string(static_cast<long>(kMaxProtocolSteps)) +
+                 " time steps, got " + std::to_string(d.seconds) + " s");
+  }
+  return Ok{};
+}
+
+Status ApplySimOverrides(const nlohmann::json& j, const std::string& file, const std::string& pointer, SimParams* p) {
+  JsonFields f(j, file, pointer);
+  f.Number("time_step", &p->world.time_step, NumberRange::Positive(0.1), "s");
+  f.Int("solver_iterations", &p->world.solver_iterations, 1, 10000);
+  f.Number("density", &p->material.density, NumberRange::Positive(1e5), "kg/m^3");
+  f.Number("friction", &p->material.friction, NumberRange::Closed(0, 10));
+  f.Number("grip_force", &p->material.grip_force, NumberRange::Positive(1e5), "N");
+  f.Int("wrench_directions", &p->wrench.directions, 1, 1000);
+  f.Number("gravity6_hold_time", &p->gravity6.hold_time, NumberRange::Positive(60), "s");
+  f.Number("shake_duration", &p->shake.duration, NumberRange::Positive(60), "s");
+  f.Enum("close_rule", &p->close.rule, {"settled", "strict"});  // docs/protocols.md
+  if (Status st = f.Finish(); !st.ok()) return st;
+  // The ranges above keep every protocol at least one step long only together with time_step.
+  if (Status st = ValidateSimParams(*p); !st.ok()) return SchemaError(file, pointer, st.error().message);
+  return Ok{};
 }
 
 }  // namespace graspcheck

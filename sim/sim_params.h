@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "planner/error.h"
+
 namespace graspcheck {
 
 struct WorldParams {
@@ -171,6 +173,18 @@ struct SimParams {
   bool record_states = true;          // SimState at the end of close and of each protocol
   nlohmann::json ToJson() const;      // everything, for TrialRecord::sim_params (a section per protocol)
 };
+
+// Every parameter inside the range its protocol needs: a positive time step, at least one
+// solver iteration and wrench direction, protocols of positive length that fit in
+// kMaxProtocolSteps steps (a protocol is never held in zero steps). Errors: kInvalidArgument
+// naming the parameter and its range.
+constexpr double kMaxProtocolSteps = 1e7;
+Status ValidateSimParams(const SimParams& p);
+
+// The overrides a suite's "sim" object may give (docs/suite.md), by name, each checked for its
+// exact type and documented range: kSchemaViolation naming `file`, the JSON pointer (`pointer`
+// is the object's own) and the range. Unknown names are errors too.
+Status ApplySimOverrides(const nlohmann::json& j, const std::string& file, const std::string& pointer, SimParams* p);
 
 // Protocol names in their canonical order (the registry's, sim/protocol_registry.h).
 const std::vector<std::string>& AllProtocols();

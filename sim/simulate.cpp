@@ -933,6 +933,10 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
     rec.error = st.error().ToString();
     return rec;
   }
+  if (auto st = ValidateSimParams(ctx.params); !st.ok()) {
+    rec.error = st.error().ToString();
+    return rec;
+  }
   if (grasp.q_open.size() != 0 && grasp.q_open.size() != ctx.gripper->num_joints()) {
     rec.error = "invalid_argument: q_open has " + std::to_string(grasp.q_open.size()) + " values, the gripper " +
                 std::to_string(ctx.gripper->num_joints()) + " joints";
@@ -960,6 +964,11 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
       r.detail = "close did not hold";
     } else {
       r = p.run({ctx, settled, &rec, states});
+    }
+    // A protocol that simulated nothing tested nothing: never count it as held.
+    if (r.outcome == Outcome::kHeld && r.steps == 0) {
+      r.outcome = Outcome::kNotRun;
+      r.detail = "ran no simulation steps (a protocol is never held in zero steps)";
     }
     rec.protocols.push_back(r);
   }

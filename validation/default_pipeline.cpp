@@ -53,31 +53,6 @@ struct UnitState {
   mutable std::map<int, Image> sheet_frames;
 };
 
-// Suite "sim" overrides, by name (docs/suite.md): the world's and material's here, each
-// protocol's from its row of the registry (sim/protocol_registry.h); anything else is an error.
-Status ApplySimOverrides(const nlohmann::json& j, SimParams* p) {
-  if (!j.is_object()) return MakeError(ErrorCode::kInvalidArgument, "suite \"sim\" must be an object");
-  for (const auto& [k, v] : j.items()) {
-    const ProtocolParameter* parameter = nullptr;
-    for (const ProtocolInfo& protocol : Protocols())
-      for (const ProtocolParameter& q : protocol.suite_parameters)
-        if (k == q.key) parameter = &q;
-    if (parameter) {
-      if (auto st = parameter->set(v, p); !st.ok()) return st;
-      continue;
-    }
-    if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, "suite sim." + k + " must be a number");
-    const double x = v.get<double>();
-    if (k == "time_step") p->world.time_step = x;
-    else if (k == "solver_iterations") p->world.solver_iterations = static_cast<int>(x);
-    else if (k == "density") p->material.density = x;
-    else if (k == "friction") p->material.friction = x;
-    else if (k == "grip_force") p->material.grip_force = x;
-    else return MakeError(ErrorCode::kInvalidArgument, "unknown suite sim parameter '" + k + "' (docs/suite.md)");
-  }
-  return Ok{};
-}
-
 // Up to n of the candidates that passed the geometric filters, force closure or not, spread
 // evenly over the planner's ranking so that good and poor grasps are both simulated.
 std::vector<GraspCandidate> ChooseCandidates(const std::vector<GraspCandidate>& ranked, int n) {
@@ -126,7 +101,8 @@ Status CompleteUnitState(const Suite& suite, const SuiteUnit& unit, UnitState* s
   state->sim_object.mass = state->problem.object_mass;
   state->sim_object.rho = state->problem.rho;
   state->sim_object.mesh_O = state->problem.object_O;  // the start is judged on the exact mesh
-  if (auto s = ApplySimOverrides(suite.sim, &state->sim_params); !s) return s;
+  if (auto s = ApplySimOverrides(suite.sim, suite.source.empty() ? "suite" : suite.source, "/sim", &state->sim_params); !s)
+    return s;
   state->sim_params.record_states = suite.snapshots;
   int max_id = -1;
   for (const auto& c : state->candidates) max_id = std::max(max_id, c.id);

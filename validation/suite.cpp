@@ -7,6 +7,8 @@
 #include <set>
 
 #include "planner/file_io.h"
+#include "planner/json_util.h"
+#include "sim/sim_params.h"
 #include "sim/simulate.h"
 #include "validation/preset_files.h"
 
@@ -39,40 +41,60 @@ std::string Resolve(const std::string& base_dir, const std::string& p) {
   return (fs::path(base_dir) / p).lexically_normal().string();
 }
 
-// Reads one object entry: {"name", "mesh"|"file"|"path"|"scene", "scale", "root"}.
-Expected<SuiteObject> ObjectFromJson(const nlohmann::json& e, std::string base_dir, const std::string& asset_dir) {
+// Reads one object entry: a path, or {"name", "mesh"|"file"|"path"|"scene", "scale", "units",
+// "root", "file_hash"} (file_hash is what ToJson records; it is recomputed).
+Expected<SuiteObject> ObjectFromJson(const nlohmann::json& e, std::string base_dir, const std::string& asset_dir,
+                                     const std::string& file, const std::string& pointer) {
   SuiteObject o;
-  if (e.is_object() && e.contains("root")) {
-    const nlohmann::json root = e["root"];
-    if (root == "assets") base_dir = asset_dir;
-    else if (root != "suite" && root != "")
-      return MakeError(ErrorCode::kInvalidArgument, "suite object \"root\" must be \"assets\" or \"suite\": " + e.dump());
-  }
   if (e.is_string()) {
+    if (e.get<std::string>().empty()) return SchemaError(file, pointer, "must be a non-empty path");
     o.mesh_path = Resolve(base_dir, e.get<std::string>());
     o.name = fs::path(o.mesh_path).stem().string();
     return o;
   }
-  if (!e.is_object()) return MakeError(ErrorCode::kInvalidArgument, "suite object entry must be a string or an object");
-  for (const char* key : {"mesh", "file", "path"})
-    if (e.contains(key) && e[key].is_string()) o.mesh_path = Resolve(base_dir, e[key].get<std::string>());
-  if (e.contains("scene") && e["scene"].is_string()) o.scene_path = Resolve(base_dir, e["scene"].get<std::string>());
-  if (o.mesh_path.empty() && o.scene_path.empty())
-    return MakeError(ErrorCode::kInvalidArgument, "suite object entry needs \"mesh\" or \"scene\": " + e.dump());
-  o.name = e.value("name", fs::path(o.mesh_path.empty() ? o.scene_path : o.mesh_path).stem().string());
-  if (e.contains("scale")) {
-    if (!e["scale"].is_number() || !(e["scale"].get<double>() > 0))
-      return MakeError(ErrorCode::kInvalidArgument, "object '" + o.name + "': scale must be a positive number");
-    o.scale = e["scale"].get<double>();
+  if (!e.is_object()) return SchemaError(file, pointer, "must be a mesh path or an object {\"mesh\" or \"scene\", ...}");
+  JsonFields f(e, file, pointer);
+  std::string root, mesh, scene, units = "m", hash;
+  f.Enum("root", &root, {"assets", "suite", ""});
+  int paths = 0;
+  for (const char* key : {"mesh", "file", "path"}) {
+    if (f.Has(key)) ++paths;
+    f.String(key, &mesh);
   }
-  if (e.contains("units")) {
-    const std::string u = e.value("units", "m");
-    if (u == "mm") o.scale = 0.001;
-    else if (u == "cm") o.scale = 0.01;
-    else if (u == "m") o.scale = 1.0;
-    else return MakeError(ErrorCode::kInvalidArgument, "object '" + o.name + "': units must be mm, cm or m");
-  }
+  f.String("scene", &scene).String("name", &o.name).String("file_hash", &hash, true);
+  f.Number("scale", &o.scale, NumberRange::Positive(1e6)).Enum("units", &units, {"mm", "cm", "m"});
+  if (paths + (f.Has("scene") ? 1 : 0) != 1) f.Fail("mesh", "give exactly one of \"mesh\" (or \"file\", \"path\") and \"scene\"");
+  if (f.Has("scale") && f.Has("units")) f.Fail("units", "give units or scale, not both");
+  if (Status st = f.Finish(); !st.ok()) return st.error();
+  if (root == "assets") base_dir = asset_dir;
+  if (!mesh.empty()) o.mesh_path = Resolve(base_dir, mesh);
+  if (!scene.empty()) o.scene_path = Resolve(base_dir, scene);
+  if (o.name.empty()) o.name = fs::path(o.mesh_path.empty() ? o.scene_path : o.mesh_path).stem().string();
+  if (f.Has("units")) o.scale = units == "mm" ? 0.001 : units == "cm" ? 0.01 : 1.0;
   return o;
+}
+
+// The suite's "planner" block: the keys the pipeline reads, each in its range.
+Status CheckPlannerBlock(const nlohmann::json& j, const std::string& file) {
+  JsonFields f(j, file, "/planner");
+  double mu = 0, lambda_rel = 0;
+  int edges = 0, max_parts = 0;
+  std::string order;
+  f.Number("mu", &mu, NumberRange::Closed(0, kMaxSuiteFriction));
+  f.Int("edges", &edges, kMinFrictionConeEdges, kMaxFrictionConeEdges);
+  f.Enum("order", &order, {"volume", "com", "tree"});
+  f.Number("lambda_rel", &lambda_rel, NumberRange::Positive(1));
+  f.Int("max_parts", &max_parts, 1, kMaxDecompositionParts);
+  return f.Finish();
+}
+
+// The fields of a catalogue entry (objects.json also describes each object) a suite entry has.
+nlohmann::json CatalogueEntry(const nlohmann::json& e) {
+  if (!e.is_object()) return e;
+  nlohmann::json out = nlohmann::json::object();
+  for (const char* key : {"name", "file", "mesh", "path", "scene", "scale", "units", "root"})
+    if (e.contains(key)) out[key] = e[key];
+  return out;
 }
 
 Expected<std::vector<SuiteObject>> BundledObjects(const std::string& asset_dir) {
@@ -81,20 +103,19 @@ Expected<std::vector<SuiteObject>> BundledObjects(const std::string& asset_dir) 
   const fs::path index = dir / "objects.json";
   std::error_code ec;
   if (fs::exists(index, ec)) {
-    auto text = ReadFile(index.string());
-    if (!text) return text.error();
-    nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-    if (j.is_discarded()) return MakeError(ErrorCode::kUnreadableFormat, index.string() + ": not valid JSON");
+    auto parsed = ReadJsonFile(index.string());
+    if (!parsed) return parsed.error();
+    const nlohmann::json& j = *parsed;
     const nlohmann::json list = j.is_object() && j.contains("objects") ? j["objects"] : j;
     if (list.is_array()) {
       for (const auto& e : list) {
-        auto o = ObjectFromJson(e, dir.string(), asset_dir);
+        auto o = ObjectFromJson(CatalogueEntry(e), dir.string(), asset_dir, index.string(), "/objects/" + std::to_string(objects.size()));
         if (!o) return o.error();
         objects.push_back(*o);
       }
     } else if (list.is_object()) {  // {"name": {...}} form
       for (const auto& [name, e] : list.items()) {
-        auto o = ObjectFromJson(e, dir.string(), asset_dir);
+        auto o = ObjectFromJson(CatalogueEntry(e), dir.string(), asset_dir, index.string(), JsonPointerChild("/objects", name));
         if (!o) return o.error();
         o->name = name;
         objects.push_back(*o);
@@ -159,86 +180,83 @@ Expected<Suite> DefaultSuite(const std::string& asset_dir) {
   return suite;
 }
 
-Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir) {
-  if (!j.is_object()) return MakeError(ErrorCode::kUnreadableFormat, "a suite must be a JSON object");
-  static const std::set<std::string> kKnown = {
-      "name", "objects", "grippers", "grasps_per_object", "candidates", "strategy", "planner", "protocols", "presets",
-      "sim", "seed", "snapshots", "figures", "image_width", "image_height", "bootstrap_samples",
-      "reliability_bins", "description", "source", "source_root"};
-  for (const auto& [k, v] : j.items())
-    if (!kKnown.count(k)) return MakeError(ErrorCode::kInvalidArgument, "unknown suite key '" + k + "' (see docs/suite.md)");
+Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir,
+                              const std::string& file) {
+  if (!j.is_object()) return SchemaError(file, "", "a suite must be a JSON object");
   Suite s;
-  try {
-    s.name = j.value("name", s.name);
-    const nlohmann::json objects = j.value("objects", nlohmann::json("bundled"));
-    if (objects.is_string() && objects.get<std::string>() == "bundled") {
-      auto b = BundledObjects(asset_dir);
-      if (!b) return b.error();
-      s.objects = *b;
-    } else if (objects.is_array()) {
-      for (const auto& e : objects) {
-        if (e.is_string() && e.get<std::string>() == "bundled") {
-          auto b = BundledObjects(asset_dir);
-          if (!b) return b.error();
-          s.objects.insert(s.objects.end(), b->begin(), b->end());
-          continue;
-        }
-        auto o = ObjectFromJson(e, base_dir, asset_dir);
-        if (!o) return o.error();
-        s.objects.push_back(*o);
-      }
-    } else {
-      return MakeError(ErrorCode::kInvalidArgument, "suite \"objects\" must be \"bundled\" or a list");
+  JsonFields f(j, file, "");
+  std::string description, source, source_root;
+  f.String("name", &s.name).String("description", &description, true);
+  f.String("source", &source, true).String("source_root", &source_root, true);
+  f.StringList("grippers", &s.grippers);
+  f.Int("grasps_per_object", &s.grasps_per_object, 1, kMaxGraspsPerObject);
+  f.Int("candidates", &s.candidates, 1, kMaxSuiteCandidates);
+  f.Enum("strategy", &s.strategy, {"exhaustive", "first-feasible"});
+  f.StringList("protocols", &s.protocols).StringList("presets", &s.presets);
+  f.Uint64("seed", &s.seed).Bool("snapshots", &s.snapshots).Bool("figures", &s.figures);
+  f.Int("image_width", &s.image_width, kMinSuiteImageSize, kMaxSuiteImageSize);
+  f.Int("image_height", &s.image_height, kMinSuiteImageSize, kMaxSuiteImageSize);
+  f.Int("bootstrap_samples", &s.bootstrap_samples, 0, kMaxBootstrapSamples);
+  f.Int("reliability_bins", &s.reliability_bins, 1, kMaxReliabilityBins);
+  f.Known("objects").Known("planner").Known("sim");
+  if (Status st = f.Finish(); !st.ok()) return st.error();
+  for (size_t i = 0; i < s.protocols.size(); ++i) {
+    if (std::find(AllProtocols().begin(), AllProtocols().end(), s.protocols[i]) == AllProtocols().end()) {
+      std::string known;
+      for (const auto& p : AllProtocols()) known += (known.empty() ? "" : ", ") + p;
+      return SchemaError(file, JsonPointerChild("/protocols", i), "unknown protocol \"" + s.protocols[i] + "\" (known: " + known + ")");
     }
-    if (j.contains("grippers")) s.grippers = j["grippers"].get<std::vector<std::string>>();
-    for (auto& g : s.grippers)  // a profile path (not a bundled name) resolves against the suite
-      if (g.find('/') != std::string::npos || (g.size() > 5 && g.substr(g.size() - 5) == ".json")) g = Resolve(base_dir, g);
-    s.grasps_per_object = j.value("grasps_per_object", s.grasps_per_object);
-    s.candidates = j.value("candidates", s.candidates);
-    s.strategy = j.value("strategy", s.strategy);
-    s.planner = j.value("planner", s.planner);
-    if (j.contains("protocols")) s.protocols = j["protocols"].get<std::vector<std::string>>();
-    s.sim = j.value("sim", s.sim);
-    if (j.contains("presets")) {
-      s.presets = j["presets"].get<std::vector<std::string>>();
-      for (auto& p : s.presets)  // a preset file (not a bundled name) resolves against the suite
-        if (p.find('/') != std::string::npos || (p.size() > 5 && p.substr(p.size() - 5) == ".json")) p = Resolve(base_dir, p);
-      if (auto r = ResolvePresets(s.presets, asset_dir); !r) return MakeError(r.error().code, "suite presets: " + r.error().message);
-    }
-    s.seed = j.value("seed", s.seed);
-    s.snapshots = j.value("snapshots", s.snapshots);
-    s.figures = j.value("figures", s.figures);
-    s.image_width = j.value("image_width", s.image_width);
-    s.image_height = j.value("image_height", s.image_height);
-    s.bootstrap_samples = j.value("bootstrap_samples", s.bootstrap_samples);
-    s.reliability_bins = j.value("reliability_bins", s.reliability_bins);
-  } catch (const nlohmann::json::exception& e) {
-    return MakeError(ErrorCode::kInvalidArgument, std::string("suite has a value of the wrong type: ") + e.what());
   }
-  if (auto st = CheckProtocols(s.protocols); !st.ok()) return MakeError(st.error().code, "suite protocols: " + st.error().message);
-  if (s.objects.empty()) return MakeError(ErrorCode::kInvalidArgument, "suite lists no objects");
-  if (s.grippers.empty()) return MakeError(ErrorCode::kInvalidArgument, "suite lists no grippers");
-  if (s.grasps_per_object < 1) return MakeError(ErrorCode::kInvalidArgument, "grasps_per_object must be >= 1");
-  if (s.candidates < 1) return MakeError(ErrorCode::kInvalidArgument, "candidates must be >= 1");
-  if (s.bootstrap_samples < 0) return MakeError(ErrorCode::kInvalidArgument, "bootstrap_samples must be >= 0");
-  if (s.reliability_bins < 1) return MakeError(ErrorCode::kInvalidArgument, "reliability_bins must be >= 1");
-  if (s.image_width < 16 || s.image_height < 16 || s.image_width > 4096 || s.image_height > 4096)
-    return MakeError(ErrorCode::kInvalidArgument, "image size must be within 16..4096 px");
+  for (auto& p : s.presets)  // a preset file (not a bundled name) resolves against the suite
+    if (p.find('/') != std::string::npos || (p.size() > 5 && p.substr(p.size() - 5) == ".json")) p = Resolve(base_dir, p);
+  if (!s.presets.empty())
+    if (auto r = ResolvePresets(s.presets, asset_dir); !r) return MakeError(r.error().code, file + ": /presets: " + r.error().message);
+  if (j.contains("planner")) {
+    if (Status st = CheckPlannerBlock(j["planner"], file); !st.ok()) return st.error();
+    s.planner = j["planner"];
+  }
+  if (j.contains("sim")) {
+    SimParams scratch;
+    if (Status st = ApplySimOverrides(j["sim"], file, "/sim", &scratch); !st.ok()) return st.error();
+    s.sim = j["sim"];
+  }
+  const nlohmann::json objects = j.value("objects", nlohmann::json("bundled"));
+  if (objects.is_string() && objects.get<std::string>() == "bundled") {
+    auto b = BundledObjects(asset_dir);
+    if (!b) return b.error();
+    s.objects = *b;
+  } else if (objects.is_array()) {
+    for (size_t i = 0; i < objects.size(); ++i) {
+      const nlohmann::json& e = objects[i];
+      if (e.is_string() && e.get<std::string>() == "bundled") {
+        auto b = BundledObjects(asset_dir);
+        if (!b) return b.error();
+        s.objects.insert(s.objects.end(), b->begin(), b->end());
+        continue;
+      }
+      auto o = ObjectFromJson(e, base_dir, asset_dir, file, JsonPointerChild("/objects", i));
+      if (!o) return o.error();
+      s.objects.push_back(*o);
+    }
+  } else {
+    return SchemaError(file, "/objects", "must be \"bundled\" or a list of objects");
+  }
+  for (auto& g : s.grippers)  // a profile path (not a bundled name) resolves against the suite
+    if (g.find('/') != std::string::npos || (g.size() > 5 && g.substr(g.size() - 5) == ".json")) g = Resolve(base_dir, g);
+  if (s.objects.empty()) return SchemaError(file, "/objects", "the suite lists no objects");
   s.asset_dir = asset_dir;
   for (auto& o : s.objects) o.file_hash = HashFileHex(o.mesh_path.empty() ? o.scene_path : o.mesh_path);
   std::set<std::string> names;
   for (const auto& o : s.objects)
-    if (!names.insert(o.name).second) return MakeError(ErrorCode::kInvalidArgument, "duplicate object name '" + o.name + "'");
+    if (!names.insert(o.name).second) return SchemaError(file, "/objects", "duplicate object name '" + o.name + "'");
   return s;
 }
 
 Expected<Suite> LoadSuite(const std::string& path, const std::string& asset_dir) {
-  auto text = ReadFile(path);
-  if (!text) return text.error();
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return MakeError(ErrorCode::kUnreadableFormat, path + ": not valid JSON");
-  auto s = SuiteFromJson(j, fs::path(path).parent_path().string(), asset_dir);
-  if (!s) return MakeError(s.error().code, path + ": " + s.error().message);
+  auto j = ReadJsonFile(path);
+  if (!j) return j.error();
+  auto s = SuiteFromJson(*j, fs::path(path).parent_path().string(), asset_dir, path);
+  if (!s) return s.error();
   s->source = path;
   return s;
 }

@@ -13,6 +13,16 @@
 
 namespace graspcheck {
 
+// Ranges of a suite's numbers (docs/suite.md): beyond them a suite is refused before any work.
+constexpr int kMaxGraspsPerObject = 10000;
+constexpr int kMaxSuiteCandidates = 100000;   // frames sampled per planning target
+constexpr int kMinSuiteImageSize = 16, kMaxSuiteImageSize = 4096;  // px
+constexpr int kMaxBootstrapSamples = 100000;  // resamples per interval (memory and time grow with it)
+constexpr int kMaxReliabilityBins = 100;
+constexpr double kMaxSuiteFriction = 10.0;    // planner.mu
+constexpr int kMinFrictionConeEdges = 3, kMaxFrictionConeEdges = 64;  // planner.edges
+constexpr int kMaxDecompositionParts = 256;   // planner.max_parts
+
 struct SuiteObject {
   std::string name;        // unique within the suite; names results
   std::string mesh_path;   // resolved absolute or working-folder-relative path ("" if scene)
@@ -68,12 +78,16 @@ Expected<Suite> DefaultSuite(const std::string& asset_dir);
 
 // Loads a suite file (JSON). Relative paths resolve against the suite file's folder, or the
 // asset folder for an object with "root": "assets"; the object list may be "bundled" for the
-// bundled objects. Errors: kFileNotFound,
-// kUnreadableFormat, kInvalidArgument (unknown keys, duplicate names, bad values).
+// bundled objects. Everything is checked before any work: exact types, the ranges above, the
+// planner and sim blocks (sim/sim_params.h), protocol names. Errors: kFileNotFound,
+// kUnreadableFormat (not JSON), kSchemaViolation (unknown or duplicate keys, wrong types,
+// out-of-range values, unknown protocols, duplicate object names: file, JSON pointer, range),
+// kLimitExceeded (nesting).
 Expected<Suite> LoadSuite(const std::string& path, const std::string& asset_dir);
 
-// Suite from a JSON value; base_dir resolves relative paths.
-Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir);
+// Suite from a JSON value; base_dir resolves relative paths, `file` names it in messages.
+Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_dir, const std::string& asset_dir,
+                              const std::string& file = "suite");
 
 // A path as results record it, so that they reproduce from another clone: relative to the
 // asset folder (root "assets") when inside it, else relative to the suite file's folder

@@ -223,8 +223,8 @@ TEST(PlanTest, BadInputsGiveNamedErrors) {
   nlohmann::json bad = {{"object", {{"mesh", "box.obj"}}}, {"obstacles", {{{"type", "cylinder"}, {"radius", -1}, {"length", 1}}}}};
   auto parsed = ParseScene(bad, Asset("objects"));
   ASSERT_FALSE(parsed.ok());
-  EXPECT_EQ(parsed.error().code, ErrorCode::kInvalidScene);
-  EXPECT_NE(parsed.error().message.find("obstacles[0].radius"), std::string::npos);
+  EXPECT_EQ(parsed.error().code, ErrorCode::kSchemaViolation);  // issue 18: a schema error names its JSON pointer
+  EXPECT_NE(parsed.error().message.find("/obstacles/0/radius"), std::string::npos) << parsed.error().message;
 }
 
 TEST(PlanTest, ReachabilityWithTheBundledArm) {

@@ -188,8 +188,9 @@ TEST(PlanCliTest, BadInputsExitNonZeroWithClearMessages) {
   const std::string scene = ::testing::TempDir() + "/bad.scene.json";
   ASSERT_TRUE(WriteFileAtomic(scene, "{\"object\": {\"mesh\": 3}}").ok());
   r = Plan(scene + " --out " + dir);
-  EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.out.find("invalid_scene"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 2);  // issue 18: a wrong type in a scene is a schema error, exit 2
+  EXPECT_NE(r.out.find("schema_violation"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("/object/mesh"), std::string::npos) << r.out;
 }
 
 TEST(PlanCliTest, GripperTooSmallSaysSo) {

@@ -40,12 +40,12 @@ TEST(Suite, BadSuitesGetNamedErrors) {
     WriteFileAtomic(dir + "/s.json", text);
     return LoadSuite(dir + "/s.json", kAssets);
   };
-  EXPECT_EQ(write("{\"objcts\": []}").error().code, ErrorCode::kInvalidArgument);   // typo
+  EXPECT_EQ(write("{\"objcts\": []}").error().code, ErrorCode::kSchemaViolation);   // typo
   EXPECT_EQ(write("{not json").error().code, ErrorCode::kUnreadableFormat);
-  EXPECT_EQ(write("{\"objects\": [{\"name\": \"a\"}]}").error().code, ErrorCode::kInvalidArgument);
-  EXPECT_EQ(write("{\"objects\": [\"a.obj\", \"b/a.obj\"]}").error().code, ErrorCode::kInvalidArgument);  // dup
-  EXPECT_EQ(write("{\"grasps_per_object\": 0}").error().code, ErrorCode::kInvalidArgument);
-  EXPECT_EQ(write("{\"seed\": \"x\"}").error().code, ErrorCode::kInvalidArgument);
+  EXPECT_EQ(write("{\"objects\": [{\"name\": \"a\"}]}").error().code, ErrorCode::kSchemaViolation);
+  EXPECT_EQ(write("{\"objects\": [\"a.obj\", \"b/a.obj\"]}").error().code, ErrorCode::kSchemaViolation);  // dup
+  EXPECT_EQ(write("{\"grasps_per_object\": 0}").error().code, ErrorCode::kSchemaViolation);
+  EXPECT_EQ(write("{\"seed\": \"x\"}").error().code, ErrorCode::kSchemaViolation);
   EXPECT_EQ(LoadSuite(dir + "/missing.json", kAssets).error().code, ErrorCode::kFileNotFound);
   // Protocol names are the registry's (sim/protocol_registry.h); the error names the known ones.
   auto protocol = write("{\"protocols\": [\"close\", \"gravity\"]}");

@@ -78,7 +78,7 @@ int RunGripper(const std::vector<std::string>& argv) {
   p.Flag("--json", &json, "print JSON");
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   auto model = LoadGripper(name);
-  if (!model.ok()) return Fail(kExitInputError, model.error().ToString());
+  if (!model.ok()) return Fail(model.error());
   const GripperModel& m = *model;
   const GripperConfiguration open = OpenConfiguration(m), closed = ClosedConfiguration(m);
   nlohmann::ordered_json out;

@@ -35,7 +35,7 @@ int RunInspect(const std::vector<std::string>& argv) {
     return Fail(kExitUsage, "bad_flag_combination: give either --scale or --units, not both");
   if (!units.empty()) options.scale = *UnitScale(units);
   const auto loaded = LoadMesh(path, options);
-  if (!loaded.ok()) return Fail(kExitInputError, loaded.error().ToString());
+  if (!loaded.ok()) return Fail(loaded.error());
   const TriangleMesh& mesh = loaded->mesh;
   const MeshReport& report = loaded->report;
   std::vector<std::string> warnings = report.warnings;

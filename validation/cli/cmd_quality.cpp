@@ -45,7 +45,10 @@ int RunQuality(const std::vector<std::string>& argv) {
   in->params.use_reference_epsilon = reference;
   in->params.compute_volume = !no_volume;
   Expected<GraspQuality> q = EvaluateGraspQuality(in->contacts, in->params);
-  if (!q) return Fail(kExitInputError, path + ": " + q.error().ToString());
+  if (!q) return Fail(q.error().code == ErrorCode::kLimitExceeded ? kExitUsage : kExitInputError, path + ": " + q.error().ToString());
+  if (in->params.compute_volume && !q->volume_computed)
+    std::fprintf(stderr, "graspcheck: note: volume not computed: %d primitive wrenches, more than the %d the 6-D hull "
+                         "is computed for (docs/errors.md)\n", q->wrench_count, kMaxVolumeWrenches);
   std::printf("%s\n", QualityReportJson(*in, *q).dump(2).c_str());
   return kExitOk;
 }

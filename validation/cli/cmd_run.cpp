@@ -94,13 +94,13 @@ int RunRun(const std::vector<std::string>& argv) {
         if (fs::exists(bundled, ec)) path = bundled.string();
       }
       auto s = LoadSuite(path, asset_dir);
-      if (!s) return Fail(kExitInputError, s.error().ToString());
+      if (!s) return Fail(s.error());
       suite = *s;
     } else {
       const fs::path bundled = fs::path(asset_dir) / "suites" / "default.json";
       std::error_code ec;
       auto s = fs::exists(bundled, ec) ? LoadSuite(bundled.string(), asset_dir) : DefaultSuite(asset_dir);
-      if (!s) return Fail(kExitInputError, s.error().ToString());
+      if (!s) return Fail(s.error());
       suite = *s;
     }
     options.out_dir = out;

@@ -22,4 +22,8 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
+int Fail(const Error& error, const std::string& context) {
+  return Fail(ExitCodeFor(error.code), (context.empty() ? "" : context + ": ") + error.ToString());
+}
+
 }  // namespace graspcheck::cli

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/error.h"
+
 namespace graspcheck::cli {
 
 using CommandFn = int (*)(const std::vector<std::string>& args);
@@ -32,5 +34,8 @@ constexpr int kExitInternal = 70;   // a bug reached the top (never a crash)
 
 // Prints "graspcheck: error: <message>" to stderr and returns `code`.
 int Fail(int code, const std::string& message);
+// The same for a library error, with the exit code of its code (ExitCodeFor, docs/errors.md);
+// `context` (e.g. a path) prefixes the message.
+int Fail(const Error& error, const std::string& context = "");
 
 }  // namespace graspcheck::cli
