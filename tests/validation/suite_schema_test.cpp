@@ -71,7 +71,12 @@ TEST_F(SuiteSchema, UnknownNamesAreErrors) {
   ExpectRefused("\"planner\": {\"frobnicate\": 1}", "/planner/frobnicate: unknown key");
   ExpectRefused("\"protocols\": [\"close\", \"bogus\"]", "/protocols/1: unknown protocol \"bogus\"");
   ExpectRefused("\"strategy\": \"fastest\"", "/strategy: must be one of exhaustive, first-feasible");
-  ExpectRefused("\"objects\": [{\"mesh\": \"box.obj\", \"colour\": 1}]", "/objects/0/colour: unknown key");
+  ExpectRefused("\"objects\": []", "/objects: duplicate key");  // the base suite has its own "objects"
+  const std::string path = dir_ + "/o.json";
+  ASSERT_TRUE(WriteFileAtomic(path, R"({"objects": [{"mesh": "box.obj", "colour": 1}]})").ok());
+  const auto s = LoadSuite(path, AssetDirectory());
+  ASSERT_FALSE(s.ok());
+  EXPECT_TRUE(Contains(s.error().message, path + ": /objects/0/colour: unknown key")) << s.error().message;
 }
 
 TEST_F(SuiteSchema, InvalidValuesAreErrors) {
@@ -104,8 +109,14 @@ TEST_F(SuiteSchema, TheRecordedFormReadsBack) {
   ASSERT_TRUE(s.ok()) << s.error().ToString();
   const auto back = SuiteFromJson(ToJson(*s), dir_, AssetDirectory(), "run.json");
   ASSERT_TRUE(back.ok()) << back.error().ToString();
+  // The same experiment: objects resolve to the same files, every setting is the same.
+  ASSERT_EQ(back->objects.size(), 1u);
+  EXPECT_EQ(fs::weakly_canonical(back->objects[0].mesh_path), fs::weakly_canonical(s->objects[0].mesh_path));
   nlohmann::json a = ToJson(*s), b = ToJson(*back);
-  for (auto* j : {&a, &b}) j->erase("source");  // where the suite was read from, not what it says
+  for (auto* j : {&a, &b}) {
+    j->erase("source");  // where the suite was read from, not what it says
+    j->erase("objects");
+  }
   EXPECT_EQ(a, b);
 }
 
