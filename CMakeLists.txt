@@ -36,6 +36,9 @@ if(GRASPCHECK_SANITIZE)
     add_compile_options(-fsanitize=fuzzer-no-link)
   endif()
   set(GRASPCHECK_BUILD_BENCH OFF)
+  # Neither the Python module (an ASan library cannot be loaded into an uninstrumented
+  # interpreter) nor the install test (it builds a consumer against the install) are loader tests.
+  set(GRASPCHECK_BUILD_PYTHON OFF)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)

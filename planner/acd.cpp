@@ -196,13 +196,22 @@ std::vector<double> PathToSources(const TriangleMesh& mesh, const std::vector<in
 
 Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, double pocket_tol) {
   Analysis an;
+  std::vector<Vec3> normals(mesh.triangles.size());
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
+  an.notches = FindNotchesWithNormals(mesh, normals, params.notch_angle_deg);
+  // A closed shell without a notch is convex (locally convex everywhere, and connected): it is
+  // its own hull, with no pocket and no bridge, and needs no cut (concavity 0, FillNode). Both
+  // the hull (qhull: ~30 s for a 1M-triangle sphere on a loaded machine) and the pocket and
+  // bridge analysis below (quadratic in the hull's facets in the worst case) are skipped: issue 18.
+  if (an.notches.empty() && AnalyzeTopology(mesh).components == 1) {
+    an.hull = mesh;
+    an.hull_volume = MeshVolume(mesh);
+    return an;
+  }
   auto hull = acd_internal::QhullHull(mesh.vertices);
   if (!hull) return hull.error();
   an.hull = std::move(*hull);
   an.hull_volume = MeshVolume(an.hull);
-  std::vector<Vec3> normals(mesh.triangles.size());
-  for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
-  an.notches = FindNotchesWithNormals(mesh, normals, params.notch_angle_deg);
   const std::vector<HullPlane> planes = HullPlanes(an.hull);
   const double cos_tol = std::cos(params.pocket_angle_tol_deg * M_PI / 180.0);
 

@@ -341,6 +341,13 @@ Expected<DecompositionScore> EvaluateDecomposition(const TriangleMesh& object_O,
   const auto t0 = std::chrono::steady_clock::now();
   if (object_O.empty()) return MakeError(ErrorCode::kEmptyMesh, "evaluate: the object mesh is empty");
   if (hulls_O.empty()) return MakeError(ErrorCode::kEmptyMesh, "evaluate: no parts given");
+  if (params.grid_resolution < kMinEvaluateGrid || params.grid_resolution > kMaxEvaluateGrid)
+    return MakeError(ErrorCode::kLimitExceeded, "evaluate: grid resolution " + std::to_string(params.grid_resolution) +
+                                                    " is outside " + std::to_string(kMinEvaluateGrid) + ".." +
+                                                    std::to_string(kMaxEvaluateGrid));
+  if (params.surface_samples < 1 || params.surface_samples > kMaxEvaluateSamples)
+    return MakeError(ErrorCode::kLimitExceeded, "evaluate: surface samples " + std::to_string(params.surface_samples) +
+                                                    " is outside 1.." + std::to_string(kMaxEvaluateSamples));
   std::vector<Convex> hulls;
   for (size_t k = 0; k < hulls_O.size(); ++k) {
     auto c = MakeConvex(hulls_O[k]);

@@ -11,6 +11,11 @@
 
 namespace graspcheck {
 
+// Limits of EvaluateDecomposition (docs/errors.md): the grid holds resolution^2 columns (1024:
+// about 1M columns, ~100 MB), the samples two point sets.
+constexpr int kMinEvaluateGrid = 4, kMaxEvaluateGrid = 1024;
+constexpr int kMaxEvaluateSamples = 10000000;
+
 struct EvaluateParams {
   int surface_samples = 60000;  // points sampled on the object surface, and as many on the hulls
   int grid_resolution = 256;    // volume columns along the longest bbox side (cell = longest / this)
@@ -35,7 +40,8 @@ struct DecompositionScore {
 };
 
 // Each hull is re-hulled (qhull) from its vertices, so any convex OBJ is accepted.
-// Errors: kEmptyMesh (no hulls or empty object), kZeroVolume (a flat hull).
+// Errors: kEmptyMesh (no hulls or empty object), kZeroVolume (a flat hull), kLimitExceeded
+// (grid_resolution or surface_samples outside the limits above).
 Expected<DecompositionScore> EvaluateDecomposition(const TriangleMesh& object_O, const std::vector<TriangleMesh>& hulls_O,
                                                    const EvaluateParams& params = {});
 

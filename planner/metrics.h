@@ -24,8 +24,10 @@ enum class Metric { kEpsilon, kEpsilonInf, kVolume, kSigmaMin, kFacetCentrality 
 struct GraspQuality {
   bool force_closure = false;   // origin strictly inside the L1 hull
   double epsilon = 0;           // Ferrari-Canny L1, dimensionless (forces in units of grip force)
-  double epsilon_inf = 0;       // L-infinity: Minkowski sum of per-contact cone hulls
-  double volume = 0;            // 6-D volume of the L1 hull
+  double epsilon_inf = 0;       // L-infinity: Minkowski sum of per-contact cone hulls (when epsilon_inf_computed)
+  bool epsilon_inf_computed = false;  // force closure, asked for, and within kMaxEpsilonInfGroups (planner/quality.h)
+  double volume = 0;            // 6-D volume of the L1 hull (when volume_computed)
+  bool volume_computed = false; // asked for (compute_volume) and within kMaxVolumeWrenches (planner/quality.h)
   double sigma_min = 0;         // smallest singular value of the 6 x 3k grasp matrix
   double facet_centrality = 0;  // [0,1], 1 = every contact at its facet's centroid (seed's suggestion)
   int facet_contacts = 0;       // contacts whose facet was known (mesh given, triangle >= 0); 0 = no value

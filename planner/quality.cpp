@@ -320,7 +320,9 @@ Expected<GraspQuality> EvaluateGraspQuality(const std::vector<Contact>& contacts
     q.volume_computed = volume;
     // epsilon_inf is 0 exactly when epsilon is: both sets have the origin inside iff the
     // primitive wrenches positively span R^6.
-    if (q.force_closure && params.compute_epsilon_inf) {
+    // Without force closure epsilon_inf is 0 exactly: computed, at no cost.
+    q.epsilon_inf_computed = params.compute_epsilon_inf && (!q.force_closure || set.num_groups <= kMaxEpsilonInfGroups);
+    if (q.force_closure && q.epsilon_inf_computed) {
       std::vector<Eigen::MatrixXd> groups(set.num_groups);
       std::vector<int> count(set.num_groups, 0);
       for (int g : set.group) ++count[g];

@@ -34,7 +34,13 @@ Expected<ContactModel> ParseContactModel(const std::string& name);
 // GraspQuality::volume_computed is false and volume 0. A planned grasp has far fewer (2-3
 // contacts x 8-10 generators; a patch model 3 pads x 8 corners x 10).
 constexpr size_t kMaxQualityContacts = 1000;
-constexpr int kMaxVolumeWrenches = 512;
+constexpr int kMaxVolumeWrenches = 256;
+// epsilon_inf expands a polytope inside the Minkowski sum of one cone per finger; its cost grows
+// steeply with the fingers (docs/errors.md: 8 fingers x 8 edges ~1.7 s on a loaded 2-core
+// machine, 16 ~8 s, 100 ~60 s and 1.2 GB), so it is computed only up to kMaxEpsilonInfGroups
+// fingers; beyond that GraspQuality::epsilon_inf_computed is false and epsilon_inf 0. A gripper
+// has 2-5 fingers.
+constexpr int kMaxEpsilonInfGroups = 8;
 
 struct QualityParams {
   double mu = 0.5;                    // Coulomb friction coefficient

@@ -99,8 +99,10 @@ nlohmann::ordered_json QualityReportJson(const QualityInput& in, const GraspQual
   // Every metric; null where it was not computed (switched off, or it needs the mesh the
   // contacts lie on, which is not part of this input).
   for (const MetricInfo& m : Metrics()) {
-    // The volume also only within kMaxVolumeWrenches (volume_computed).
-    const bool computed = !m.needs_mesh && (!m.enabled || p.*m.enabled) && (m.id != Metric::kVolume || q.volume_computed);
+    // The volume and epsilon_inf also only within their limits (kMaxVolumeWrenches,
+    // kMaxEpsilonInfGroups: volume_computed, epsilon_inf_computed).
+    const bool within = m.id == Metric::kVolume ? q.volume_computed : m.id == Metric::kEpsilonInf ? q.epsilon_inf_computed : true;
+    const bool computed = !m.needs_mesh && (!m.enabled || p.*m.enabled) && within;
     out[m.name] = computed ? nlohmann::ordered_json(q.*m.value) : nlohmann::ordered_json(nullptr);
   }
   out["wrench_count"] = q.wrench_count;

@@ -23,7 +23,8 @@ struct QualityInput {
 // weight 1. Errors: kInvalidArgument / kNonFiniteValue naming the field.
 Expected<QualityInput> QualityInputFromJson(const nlohmann::json& j);
 
-// The printed report: force_closure, every metric (planner/metrics.h; null when not computed),
+// The printed report: force_closure, every metric (planner/metrics.h; null when not computed: switched off, beyond
+// kMaxEpsilonInfGroups / kMaxVolumeWrenches, or needing the mesh),
 // wrench_count, epsilon_method and the parameters used.
 nlohmann::ordered_json QualityReportJson(const QualityInput& in, const GraspQuality& q);
 

@@ -946,12 +946,13 @@ Expected<Image> Renderer::Render(const RenderScene& scene, const Camera& camera,
   const int W = options.width, H = options.height, ss = std::max(1, options.supersample);
   if (W <= 0 || H <= 0)
     return MakeError(ErrorCode::kInvalidArgument, "image size must be positive, got " + std::to_string(W) + "x" + std::to_string(H));
-  if (W > kMaxImageSide || H > kMaxImageSide || static_cast<long long>(W) * H > kMaxImagePixels)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "image " + std::to_string(W) + "x" + std::to_string(H) + " is too large: at most " +
-                         std::to_string(kMaxImageSide) + " pixels per side and " +
-                         std::to_string(kMaxImagePixels / 1000000) + " megapixels");
   if (ss > 8) return MakeError(ErrorCode::kInvalidArgument, "supersample factor must be at most 8");
+  // The pixels shaded, not only those kept: supersampling renders ss^2 times as many.
+  if (W > kMaxImageSide || H > kMaxImageSide || static_cast<long long>(W) * H * ss * ss > kMaxImagePixels)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "image " + std::to_string(W) + "x" + std::to_string(H) + " at supersample " + std::to_string(ss) +
+                         " is too large: at most " + std::to_string(kMaxImageSide) +
+                         " pixels per side and width x height x supersample^2 at most " + std::to_string(kMaxImagePixels));
   if (!(camera.near_clip > 0 && camera.far_clip > camera.near_clip))
     return MakeError(ErrorCode::kInvalidArgument, "camera clip planes must satisfy 0 < near < far");
   for (const auto& item : scene.items)

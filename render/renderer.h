@@ -86,7 +86,8 @@ struct RenderOptions {
   bool per_vertex_lighting = false;
 };
 
-// Largest image: each side and the pixel count (the output must fit in memory).
+// Largest image: each side, and the pixels shaded (width x height x supersample^2; the output
+// and the tiles must fit in memory, and the time is linear in them).
 constexpr int kMaxImageSide = 32768;
 constexpr long long kMaxImagePixels = 1LL << 28;
 

@@ -8,7 +8,7 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_t
 # the cheap geometry under them.
 set(GRASPCHECK_SANITIZE_TESTS mesh_io_test mesh_basic_test gripper_test suite_test quality_test contacts_test
   convex_hull_test epsilon_test mass_properties_test primitives_test shapes_test strings_test inspect_cli_test
-  quality_cli_test trial_outcome_test)
+  quality_cli_test trial_outcome_test hostile_input_test hostile_cli_test suite_schema_test errors_table_test sim_params_test)
 if(GRASPCHECK_SANITIZE)
   list(JOIN GRASPCHECK_SANITIZE_TESTS "|" sanitize_names)
   list(FILTER TEST_SOURCES INCLUDE REGEX "/(${sanitize_names})\\.cpp$")
@@ -39,8 +39,10 @@ endif()
 # `cmake --install` into a temporary prefix, then a separate project built against it with
 # find_package(graspcheck), the installed tool and the installed Python module
 # (tests/package/run_package_test.cmake).
-add_test(NAME install_find_package
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${GRASPCHECK_SOURCE_DIR}
-                 -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_INSTALL_DIR=${GRASPCHECK_PYTHON_INSTALL_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
-set_tests_properties(install_find_package PROPERTIES TIMEOUT 900)
+if(NOT GRASPCHECK_SANITIZE)
+  add_test(NAME install_find_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${GRASPCHECK_SOURCE_DIR}
+                   -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_INSTALL_DIR=${GRASPCHECK_PYTHON_INSTALL_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.cmake)
+  set_tests_properties(install_find_package PROPERTIES TIMEOUT 900)
+endif()

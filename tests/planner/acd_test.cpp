@@ -1,5 +1,7 @@
 #include "planner/acd.h"
+#include "planner/acd_evaluate.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -9,6 +11,7 @@
 
 #include "planner/mesh.h"
 #include "planner/mesh_io.h"
+#include "planner/primitives.h"
 #include "tests/cli_run.h"
 #include "tests/planner/acd_test_shapes.h"
 
@@ -98,6 +101,43 @@ TEST(AcdTest, ConvexInputIsReturnedUnchanged) {
   EXPECT_EQ(d->nodes[0].mesh_O.vertices, p.vertices);
   EXPECT_EQ(d->nodes[0].mesh_O.triangles, p.triangles);
   EXPECT_TRUE(d->iterations.empty());
+}
+
+// Issue 18: a convex 1-million-triangle sphere ran for more than 600 s (the pocket and bridge
+// analysis is quadratic in the hull's facets). A convex mesh needs no cut: it returns at once.
+TEST(AcdTest, FinelyTessellatedConvexSphereReturnsAtOnce) {
+  const TriangleMesh sphere = MakeSphereMesh(0.05, 708, 708);  // 2 x 707 x 708 = 1,001,112 triangles
+  ASSERT_GT(sphere.triangles.size(), 1000000u);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto d = DecomposeConvex(sphere, AcdParams{});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(d.ok()) << d.error().ToString();
+  EXPECT_EQ(d->leaves.size(), 1u);
+  EXPECT_TRUE(d->iterations.empty());
+  EXPECT_TRUE(d->converged);
+  EXPECT_EQ(d->nodes[0].concavity, 0.0);
+  EXPECT_EQ(d->nodes[0].notches, 0);
+  EXPECT_EQ(d->nodes[0].hull_O.triangles.size(), sphere.triangles.size());  // its own hull
+  EXPECT_EQ(d->nodes[0].hull_volume, d->nodes[0].volume);
+  EXPECT_LT(seconds, 10.0) << "the topology checks of 1M triangles, on a loaded 2-core machine";
+}
+
+// Issue 18: --evaluate --grid 100000 asked for 160 GB (10^10 columns) and ended as an internal
+// error; the library refuses it at once, as the largest samples count.
+TEST(AcdTest, EvaluateGridBeyondItsLimitIsRefusedAtOnce) {
+  const TriangleMesh box = Box(0.1, 0.1, 0.1);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto s = EvaluateDecomposition(box, {box}, EvaluateParams{1000, 100000, 1});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kLimitExceeded);
+  EXPECT_NE(s.error().message.find("grid resolution 100000 is outside 4..1024"), std::string::npos) << s.error().message;
+  s = EvaluateDecomposition(box, {box}, EvaluateParams{kMaxEvaluateSamples + 1, 64, 1});
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kLimitExceeded);
+  // At the limits it runs (a box is its own decomposition).
+  s = EvaluateDecomposition(box, {box}, EvaluateParams{1000, kMinEvaluateGrid, 1});
+  ASSERT_TRUE(s.ok()) << s.error().ToString();
 }
 
 TEST(AcdTest, SameInputGivesSameTree) {

@@ -149,6 +149,21 @@ TEST(HostileMesh, AsciiPlyThatEndsInsideItsData) {
   EXPECT_TRUE(LoadMesh(dir.File("whole.ply", s + " 3\n")).ok());
 }
 
+// Found by the mesh fuzzer (tests/fuzz/regressions/mesh/ply-malformed-property-type-hangs):
+// assimp's PLY reader loops forever on a property whose type is not a PLY type.
+TEST(HostileMesh, PlyPropertyOfNoPlyTypeIsRefusedBeforeAssimp) {
+  Dir dir;
+  const std::string s = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                        "element face 4\nproperty lis000001\nend_header\n"
+                        "0 0 0\n0.05 0 0\n0 0.05 0\n0 0 0.05\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = LoadMesh(dir.File("bad_type.ply", s));
+  EXPECT_LT(SecondsSince(t0), kPromptSeconds);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kUnreadableFormat);
+  EXPECT_TRUE(Contains(r.error().message, "'lis000001' is not a PLY type")) << r.error().message;
+}
+
 TEST(HostileMesh, PlyHeaderClaimingABillionVerticesIsALimit) {
   Dir dir;
   const std::string s = "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"

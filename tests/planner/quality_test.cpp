@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <algorithm>
+#include <chrono>
+#include <functional>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -437,6 +439,86 @@ TEST(GraspQuality, FacetCentralityOnABoxMesh) {
   EXPECT_NEAR(q2->facet_centrality, 0.5, kClosedFormTol);
   // Moving off the COM line costs epsilon (the gravity torque arm grows).
   EXPECT_LT(q2->epsilon, q->epsilon);
+}
+
+
+// n contacts spread evenly over a sphere of radius r (a Fibonacci lattice), inward normals, each
+// its own finger.
+std::vector<Contact> SphereContacts(int n, double r) {
+  std::vector<Contact> c;
+  const double golden = kPi * (3 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / n, s = std::sqrt(1 - z * z), t = golden * i;
+    const Eigen::Vector3d p = r * Eigen::Vector3d(s * std::cos(t), s * std::sin(t), z);
+    c.push_back(MakeContact(p, -p, i));
+  }
+  return c;
+}
+
+double SecondsOf(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Issue 18: 1,000 contacts ran for more than 120 s (the 6-D volume; then epsilon_inf, ~60 s and
+// 1.2 GB at 100 fingers). Within the limits the costly parts are skipped and say so; beyond
+// kMaxQualityContacts the request is refused at once.
+TEST(GraspQualityLimits, ThousandContactsFinishAndSayWhatWasSkipped) {
+  QualityParams params;
+  params.rho = 0.05;
+  const std::vector<Contact> many = SphereContacts(static_cast<int>(kMaxQualityContacts), 0.05);
+  Expected<GraspQuality> q = MakeError(ErrorCode::kInternal, "not run");
+  const double seconds = SecondsOf([&] { q = EvaluateGraspQuality(many, params); });
+  ASSERT_TRUE(q.ok()) << q.error().ToString();
+  EXPECT_LT(seconds, 60.0) << "documented in docs/errors.md, with room for a loaded 2-core machine";
+  EXPECT_TRUE(q->force_closure);
+  EXPECT_GT(q->epsilon, 0);
+  EXPECT_EQ(q->wrench_count, 8000);
+  EXPECT_FALSE(q->volume_computed);
+  EXPECT_EQ(q->volume, 0);
+  EXPECT_FALSE(q->epsilon_inf_computed);
+  EXPECT_EQ(q->epsilon_inf, 0);
+
+  std::vector<Contact> too_many = SphereContacts(static_cast<int>(kMaxQualityContacts) + 1, 0.05);
+  const double refused = SecondsOf([&] { q = EvaluateGraspQuality(too_many, params); });
+  ASSERT_FALSE(q.ok());
+  EXPECT_EQ(q.error().code, ErrorCode::kLimitExceeded);
+  EXPECT_NE(q.error().message.find("1001 contacts"), std::string::npos) << q.error().message;
+  EXPECT_LT(refused, 1.0);
+}
+
+TEST(GraspQualityLimits, AtTheLimitsEverythingIsComputed) {
+  QualityParams params;
+  params.rho = 0.05;
+  // 8 fingers x 8 edges = 64 wrenches: both epsilon_inf and the volume.
+  Expected<GraspQuality> q = EvaluateGraspQuality(SphereContacts(kMaxEpsilonInfGroups, 0.05), params);
+  ASSERT_TRUE(q.ok()) << q.error().ToString();
+  EXPECT_TRUE(q->epsilon_inf_computed);
+  EXPECT_TRUE(q->volume_computed);
+  EXPECT_GE(q->epsilon_inf, q->epsilon);  // conv(W) lies inside the Minkowski sum
+  EXPECT_GT(q->volume, 0);
+  // One finger more: epsilon_inf is skipped, epsilon and the volume (72 wrenches) are not.
+  q = EvaluateGraspQuality(SphereContacts(kMaxEpsilonInfGroups + 1, 0.05), params);
+  ASSERT_TRUE(q.ok()) << q.error().ToString();
+  EXPECT_FALSE(q->epsilon_inf_computed);
+  EXPECT_TRUE(q->volume_computed);
+  // 32 contacts x 8 = 256 wrenches: the volume's limit; 33 x 8 = 264 is beyond it.
+  params.compute_epsilon_inf = false;
+  q = EvaluateGraspQuality(SphereContacts(kMaxVolumeWrenches / 8, 0.05), params);
+  ASSERT_TRUE(q.ok());
+  EXPECT_TRUE(q->volume_computed);
+  q = EvaluateGraspQuality(SphereContacts(kMaxVolumeWrenches / 8 + 1, 0.05), params);
+  ASSERT_TRUE(q.ok());
+  EXPECT_FALSE(q->volume_computed);
+  EXPECT_EQ(q->volume, 0);
+  // A two-finger pinch (what planning evaluates) gets every metric.
+  params.compute_epsilon_inf = true;
+  params.model = ContactModel::kSoftFinger;
+  q = EvaluateGraspQuality(Pinch(0.03), params);
+  ASSERT_TRUE(q.ok());
+  EXPECT_TRUE(q->epsilon_inf_computed);
+  EXPECT_TRUE(q->volume_computed);
 }
 
 }  // namespace

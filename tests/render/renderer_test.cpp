@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -252,6 +253,26 @@ TEST(Renderer, TooLargeImageIsAClearError) {
   EXPECT_FALSE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
   opt.width = 0;
   EXPECT_FALSE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
+}
+
+// Issue 18: 32768 x 8192 is exactly the pixel limit, but at supersample 8 it shades 64 times as
+// many (17 Gpx): refused at once instead of running for minutes.
+TEST(Renderer, PixelLimitCountsSupersampling) {
+  RenderOptions opt;
+  opt.width = 32768;
+  opt.height = 8192;
+  opt.supersample = 8;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto img = R().Render(RenderScene{}, FrontCamera(1.0), opt);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
+  ASSERT_FALSE(img.ok());
+  EXPECT_EQ(img.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(img.error().message.find("supersample^2"), std::string::npos) << img.error().message;
+  // The same budget with supersampling: 4096 x 4096 x 8^2 is 2^30 > 2^28; 2048 x 2048 x 8^2 is 2^28.
+  opt.width = opt.height = 4096;
+  EXPECT_FALSE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
+  opt.width = opt.height = 16;
+  EXPECT_TRUE(R().Render(RenderScene{}, FrontCamera(1.0), opt).ok());
 }
 
 TEST(Renderer, NoContextIsAClearError) {

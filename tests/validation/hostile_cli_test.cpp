@@ -3,7 +3,9 @@
 // stops at its input check, before any work.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +110,64 @@ TEST_F(HostileCli, XacroGripperSaysXacro) {
   nlohmann::json profile = nlohmann::json::parse(ReadFile(AssetDirectory() + "/grippers/parallel_jaw.profile.json").value());
   profile["urdf"] = "g.urdf";
   Expect("gripper " + File("g.profile.json", profile.dump()), 3, {"invalid_urdf", "is a xacro file", "xacro "});
+}
+
+
+// `n` contacts on a sphere (a Fibonacci lattice), each its own finger, as a contacts file.
+std::string SphereContactsJson(int n) {
+  nlohmann::json cs = nlohmann::json::array();
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1 - 2 * (i + 0.5) / n, s = std::sqrt(1 - z * z), t = golden * i;
+    const double p[3] = {0.05 * s * std::cos(t), 0.05 * s * std::sin(t), 0.05 * z};
+    cs.push_back({{"position", {p[0], p[1], p[2]}}, {"normal", {-p[0], -p[1], -p[2]}}, {"finger", i}});
+  }
+  return nlohmann::json{{"mu", 0.5}, {"edges", 8}, {"com", {0, 0, 0}}, {"rho", 0.05}, {"model", "point"}, {"contacts", cs}}
+      .dump();
+}
+
+// Issue 18: `quality` with 1,000 contacts was still running after 120 s. Now it answers, with
+// the metrics it skipped as null and a note naming the limit; 1,001 contacts is a limit error.
+TEST_F(HostileCli, QualityWithAThousandContactsAnswersAndSaysWhatItSkipped) {
+  const CliRun r = RunGraspcheck("quality " + File("c1000.json", SphereContactsJson(1000)));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"volume\": null"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"epsilon_inf\": null"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"force_closure\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("volume not computed: 8000 primitive wrenches"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("epsilon_inf not computed: more than 8 fingers"), std::string::npos) << r.out;
+  Expect("quality " + File("c1001.json", SphereContactsJson(1001)), 2, {"limit_exceeded", "1001 contacts, more than the limit of 1000"});
+}
+
+// Issue 18: `decompose` of a convex sphere ran for more than 600 s at 1M triangles (the library
+// test takes that size; here a 20,000-triangle one through the tool): a convex mesh needs no cut.
+TEST_F(HostileCli, DecomposeOfAConvexSphereIsOnePart) {
+  std::string obj;
+  const int rings = 100, segments = 100;
+  char line[96];
+  obj += "v 0 0 -0.05\n";
+  for (int k = 1; k < rings; ++k)
+    for (int j = 0; j < segments; ++j) {
+      const double th = M_PI * k / rings, ph = 2 * M_PI * j / segments;
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", 0.05 * std::sin(th) * std::cos(ph), 0.05 * std::sin(th) * std::sin(ph),
+                    -0.05 * std::cos(th));
+      obj += line;
+    }
+  obj += "v 0 0 0.05\n";
+  auto ring = [&](int k, int j) { return 2 + (k - 1) * segments + (j % segments); };  // 1-based OBJ index
+  const int top = 2 + (rings - 1) * segments;
+  for (int j = 0; j < segments; ++j) {
+    obj += "f 1 " + std::to_string(ring(1, j + 1)) + " " + std::to_string(ring(1, j)) + "\n";
+    for (int k = 1; k + 1 < rings; ++k) {
+      const int a = ring(k, j), b = ring(k, j + 1), c = ring(k + 1, j + 1), d = ring(k + 1, j);
+      obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+      obj += "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    }
+    obj += "f " + std::to_string(ring(rings - 1, j)) + " " + std::to_string(ring(rings - 1, j + 1)) + " " + std::to_string(top) + "\n";
+  }
+  const CliRun r = RunGraspcheck("decompose " + File("sphere.obj", obj) + " --out " + Path("parts"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("-> 1 components in 0 iterations"), std::string::npos) << r.out;
 }
 
 }  // namespace

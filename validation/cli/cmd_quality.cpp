@@ -46,6 +46,9 @@ int RunQuality(const std::vector<std::string>& argv) {
   in->params.compute_volume = !no_volume;
   Expected<GraspQuality> q = EvaluateGraspQuality(in->contacts, in->params);
   if (!q) return Fail(q.error().code == ErrorCode::kLimitExceeded ? kExitUsage : kExitInputError, path + ": " + q.error().ToString());
+  if (in->params.compute_epsilon_inf && !q->epsilon_inf_computed)
+    std::fprintf(stderr, "graspcheck: note: epsilon_inf not computed: more than %d fingers (docs/errors.md)\n",
+                 kMaxEpsilonInfGroups);
   if (in->params.compute_volume && !q->volume_computed)
     std::fprintf(stderr, "graspcheck: note: volume not computed: %d primitive wrenches, more than the %d the 6-D hull "
                          "is computed for (docs/errors.md)\n", q->wrench_count, kMaxVolumeWrenches);
