@@ -13,6 +13,10 @@
 
 namespace graspcheck {
 
+// A contacts file larger than this is refused before it is parsed (kLimitExceeded): 1000
+// contacts (kMaxQualityContacts) take ~200 kB, and a 51 MB file took 2.2 GB to parse and evaluate.
+constexpr size_t kMaxContactsFileBytes = size_t{16} << 20;
+
 struct QualityInput {
   QualityParams params;
   std::vector<Contact> contacts;

@@ -119,7 +119,8 @@ TEST(AcdTest, FinelyTessellatedConvexSphereReturnsAtOnce) {
   EXPECT_EQ(d->nodes[0].notches, 0);
   EXPECT_EQ(d->nodes[0].hull_O.triangles.size(), sphere.triangles.size());  // its own hull
   EXPECT_EQ(d->nodes[0].hull_volume, d->nodes[0].volume);
-  EXPECT_LT(seconds, 10.0) << "the topology checks of 1M triangles, on a loaded 2-core machine";
+  // 5.7 s on the 2-core machine under load (docs/errors.md), 15 s when four builds share it; it took > 600 s.
+  EXPECT_LT(seconds, 60.0) << "the topology checks of 1M triangles";
 }
 
 // Issue 18: --evaluate --grid 100000 asked for 160 GB (10^10 columns) and ended as an internal

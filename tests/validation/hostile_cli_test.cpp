@@ -137,6 +137,10 @@ TEST_F(HostileCli, QualityWithAThousandContactsAnswersAndSaysWhatItSkipped) {
   EXPECT_NE(r.out.find("volume not computed: 8000 primitive wrenches"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("epsilon_inf not computed: more than 8 fingers"), std::string::npos) << r.out;
   Expect("quality " + File("c1001.json", SphereContactsJson(1001)), 2, {"limit_exceeded", "1001 contacts, more than the limit of 1000"});
+  // A 51 MB contacts file reached 2.2 GB: a file beyond 16 MiB is refused before it is parsed.
+  std::string big = SphereContactsJson(2);
+  big.insert(big.size() - 1, ", \"padding\": \"" + std::string(17 << 20, 'x') + "\"");
+  Expect("quality " + File("big.json", big), 2, {"limit_exceeded", "a contacts file may have at most 16777216"});
 }
 
 // Issue 18: `decompose` of a convex sphere ran for more than 600 s at 1M triangles (the library

@@ -28,8 +28,12 @@ constexpr const char* kAbout =
     "writes DIR/compare_orders.json.\n"
     "Exit codes: 0 done, 1 gripper too small for the object, 2 usage, 3 bad input, 4 cannot write output.";
 
+// A bad input file is exit 3, except where docs/errors.md gives the code its own exit: a value
+// against the file's schema and a limit are exit 2, an unwritable output exit 4.
 int ExitFor(const Error& e) {
-  return e.code == ErrorCode::kIoError ? kExitIoError : kExitInputError;
+  if (e.code == ErrorCode::kSchemaViolation || e.code == ErrorCode::kLimitExceeded || e.code == ErrorCode::kIoError)
+    return ExitCodeFor(e.code);
+  return kExitInputError;
 }
 
 int PrintCompareOrders(const PlanRequest& request, int seeds) {

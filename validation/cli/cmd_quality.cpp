@@ -34,6 +34,10 @@ int RunQuality(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   auto text = ReadFile(path);
   if (!text) return Fail(kExitInputError, "file_not_found: cannot open " + path);
+  if (text->size() > kMaxContactsFileBytes)
+    return Fail(MakeError(ErrorCode::kLimitExceeded, path + " has " + std::to_string(text->size()) +
+                                                         " bytes; a contacts file may have at most " +
+                                                         std::to_string(kMaxContactsFileBytes) + " (docs/errors.md)"));
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(*text);
