@@ -36,7 +36,7 @@ const std::vector<ErrorCode>& AllErrorCodes() {
       ErrorCode::kInvalidArgument,  ErrorCode::kInvalidScene,     ErrorCode::kGripperTooSmall,
       ErrorCode::kNoGrasp,          ErrorCode::kSimulationFailed, ErrorCode::kRenderFailed,
       ErrorCode::kIoError,          ErrorCode::kSchemaViolation,  ErrorCode::kLimitExceeded,
-      ErrorCode::kInternal};
+      ErrorCode::kInternal,         ErrorCode::kInvalidPreset};
   return all;
 }
 
