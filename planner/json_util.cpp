@@ -264,19 +264,10 @@ JsonFields& JsonFields::Int(const std::string& key, int* out, int64_t min, int64
   return *this;
 }
 
-JsonFields& JsonFields::Uint64(const std::string& key, uint64_t* out) {
-  const json* v = Take(key);
-  if (!v) return *this;
-  const std::string allowed = "an integer in [0, 18446744073709551615]";
-  if (v->is_number_unsigned()) {
-    *out = v->get<uint64_t>();
-    return *this;
-  }
-  int64_t x = 0;
-  std::string why;
-  if (!JsonToInt64(*v, 0, std::numeric_limits<int64_t>::max(), &x, &why))
-    return Fail(key, "must be " + allowed + ", got " + Quote(*v));
-  *out = static_cast<uint64_t>(x);
+JsonFields& JsonFields::Setting(const IntSetting& s, uint64_t* out) {
+  int64_t x = static_cast<int64_t>(*out);
+  Int64(s.key, &x, std::max<int64_t>(s.min, 0), s.max);
+  if (error_.empty()) *out = static_cast<uint64_t>(x);
   return *this;
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/error.h"
+#include "planner/settings.h"
 
 namespace graspcheck {
 
@@ -42,6 +43,7 @@ struct NumberRange {
   static NumberRange Positive(double hi = HUGE_VAL) { return {0, hi, true, false}; }   // (0, hi]
   static NumberRange NonNegative(double hi = HUGE_VAL) { return {0, hi, false, false}; }  // [0, hi]
   static NumberRange Any() { return {}; }
+  static NumberRange Of(const RealSetting& s) { return {s.min, s.max, s.min_open, false}; }
   bool Contains(double v) const;
   std::string ToString() const;
 };
@@ -62,12 +64,15 @@ class JsonFields {
   JsonFields& Number(const std::string& key, double* out, const NumberRange& range, const char* unit = "");
   JsonFields& Int(const std::string& key, int* out, int64_t min, int64_t max);
   JsonFields& Int64(const std::string& key, int64_t* out, int64_t min, int64_t max);
-  JsonFields& Uint64(const std::string& key, uint64_t* out);
   JsonFields& Bool(const std::string& key, bool* out);
   JsonFields& String(const std::string& key, std::string* out, bool allow_empty = false);
   // A string from `allowed`.
   JsonFields& Enum(const std::string& key, std::string* out, const std::vector<std::string>& allowed);
   JsonFields& StringList(const std::string& key, std::vector<std::string>* out, bool allow_empty_list = false);
+  // A row of planner/settings.h: its key, its range (the one home of both; docs/cli.md).
+  JsonFields& Setting(const IntSetting& s, int* out) { return Int(s.key, out, s.min, s.max); }
+  JsonFields& Setting(const IntSetting& s, uint64_t* out);  // s.min >= 0 (the seed)
+  JsonFields& Setting(const RealSetting& s, double* out) { return Number(s.key, out, NumberRange::Of(s), s.unit); }
   // [x, y, z], each within `range`.
   JsonFields& Vector3(const std::string& key, Eigen::Vector3d* out, const NumberRange& range = NumberRange::Any());
   // Marks a key as known without reading it (a caller reads it itself).

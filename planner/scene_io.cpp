@@ -27,7 +27,6 @@ std::string Resolve(const std::string& p, const std::string& base_dir) {
 // Largest |coordinate| and size a scene may give, m (the mesh loader's limits).
 const NumberRange kCoordinate = NumberRange::Closed(-kMaxMeshCoordinate, kMaxMeshCoordinate);
 const NumberRange kSize = NumberRange::Positive(kMaxMeshExtent);
-const NumberRange kScale = NumberRange::Positive(1e6);
 
 }  // namespace
 
@@ -78,7 +77,7 @@ Expected<Eigen::Isometry3d> ReadPose(const json& parent, const std::string& key,
 double ScaleOf(JsonFields* f) {
   std::string units = "m";
   double factor = 1.0;
-  f->Enum("units", &units, {"mm", "cm", "m"}).Number("scale", &factor, kScale);
+  f->Enum("units", &units, {"mm", "cm", "m"}).Setting(settings::kScale, &factor);
   return *UnitScale(units) * factor;
 }
 

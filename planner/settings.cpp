@@ -14,7 +14,7 @@ const std::vector<IntSetting>& AllIntSettings() {
   static const std::vector<IntSetting> rows = {
       kCandidates, kSeed,  kEdges,       kThreads,          kMaxParts,  kSeeds,       kSolverIterations,
       kJobs,       kGraspsPerObject,    kGrasps,          kImageWidth, kImageHeight, kBootstrapSamples,
-      kReliabilityBins, kWidth, kHeight, kSupersample, kMaxRenderPixels, kSamples, kCompression, kColumns, kCellWidth};
+      kReliabilityBins, kWidth, kHeight, kSupersample, kMaxRenderPixels, kSamples, kCompression, kColumns, kCellWidth, kWrenchDirections};
   return rows;
 }
 
@@ -23,7 +23,7 @@ const std::vector<RealSetting>& AllRealSettings() {
   static const std::vector<RealSetting> rows = {kMu,       kPositionSigma, kPositionSigmaRel, kMaxStopShort,
                                                 kLambdaRel, kLambda,       kScale,            kTimeStep,
                                                 kDensity,  kMass,          kFriction,         kGripForce,
-                                                kProgressPeriod, kDpi};
+                                                kProgressPeriod, kDpi,          kGravity6HoldTime, kShakeDuration};
   return rows;
 }
 
@@ -103,29 +103,6 @@ Expected<std::string> ParseSetting(const ChoiceSetting& s, const std::string& te
   for (auto& ch : choices)
     if (ch == ',') ch = '|';
   return MakeError(ErrorCode::kInvalidArgument, where + " must be one of " + choices + ", got '" + text + "'");
-}
-
-Expected<int64_t> SettingFromJson(const IntSetting& s, const nlohmann::json& j, const std::string& where) {
-  const std::string what = "an integer in " + RangeText(s);
-  if (j.is_number_unsigned()) {
-    const uint64_t u = j.get<uint64_t>();
-    if (u > static_cast<uint64_t>(INT64_MAX)) return OutOfRange(where, what, j.dump());
-    if (auto st = CheckSetting(s, static_cast<int64_t>(u), where); !st) return st.error();
-    return static_cast<int64_t>(u);
-  }
-  if (j.is_number_integer()) {
-    const int64_t v = j.get<int64_t>();
-    if (auto st = CheckSetting(s, v, where); !st) return st.error();
-    return v;
-  }
-  return OutOfRange(where, what, j.dump());
-}
-
-Expected<double> SettingFromJson(const RealSetting& s, const nlohmann::json& j, const std::string& where) {
-  if (!j.is_number()) return OutOfRange(where, "a number in " + RangeText(s), j.dump());
-  const double v = j.get<double>();
-  if (auto st = CheckSetting(s, v, where); !st) return st.error();
-  return v;
 }
 
 }  // namespace graspcheck

@@ -72,7 +72,10 @@ inline constexpr RealSetting kTimeStep{"time_step", 1.0 / 240.0, 0.0, true, 0.1,
 inline constexpr IntSetting kSolverIterations{"solver_iterations", 90, 1, 100000, "", "constraint solver iterations per step"};
 inline constexpr RealSetting kDensity{"density", 1000.0, 0.0, true, 1e5, "kg/m^3", "object density (mass = density x volume)"};
 inline constexpr RealSetting kMass{"mass", 0.0, 0.0, true, 1e4, "kg", "object mass, replaces density x volume (not given: from density)"};
-inline constexpr RealSetting kFriction{"friction", 0.0, 0.0, true, 10.0, "", "pad-object friction (not given: the gripper profile's)"};
+inline constexpr RealSetting kFriction{"friction", -1.0, 0.0, false, 10.0, "", "pad-object friction, 0: frictionless (not given: the gripper profile's)"};
+inline constexpr IntSetting kWrenchDirections{"wrench_directions", 24, 1, 1000, "", "wrench protocol: directions in the 6-D wrench space"};
+inline constexpr RealSetting kGravity6HoldTime{"gravity6_hold_time", 0.5, 0.0, true, 60.0, "s", "gravity6 protocol: seconds per direction"};
+inline constexpr RealSetting kShakeDuration{"shake_duration", 0.5, 0.0, true, 60.0, "s", "shake protocol: seconds of shaking"};
 inline constexpr RealSetting kGripForce{"grip_force", 0.0, 0.0, true, 1e5, "N", "grip force per finger (not given: the profile's max_grip_force)"};
 // Harness.
 inline constexpr IntSetting kJobs{"jobs", 1, 1, 256, "", "worker threads (results identical for any count)"};
@@ -117,9 +120,7 @@ Expected<double> ParseSetting(const RealSetting& s, const std::string& text, con
 // A choice: one of s.choices.
 Expected<std::string> ParseSetting(const ChoiceSetting& s, const std::string& text, const std::string& where);
 
-// The same rules for a JSON value (suite, scene and profile readers): an integer setting takes
-// only a JSON integer (1.9 and 1e8 are errors, not truncated), a real setting any finite number.
-Expected<int64_t> SettingFromJson(const IntSetting& s, const nlohmann::json& j, const std::string& where);
-Expected<double> SettingFromJson(const RealSetting& s, const nlohmann::json& j, const std::string& where);
+// JSON values (suite, scene and profile readers) are read against these rows by
+// JsonFields::Setting (planner/json_util.h): the same ranges, reported as schema errors.
 
 }  // namespace graspcheck

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "planner/json_util.h"
+#include "planner/settings.h"
 #include "sim/protocol_registry.h"
 
 namespace graspcheck {
@@ -105,8 +106,10 @@ nlohmann::json SimParams::ToJson() const {
 Status ValidateSimParams(const SimParams& p) {
   const double dt = p.world.time_step;
   auto bad = [](const std::string& what) { return MakeError(ErrorCode::kInvalidArgument, "sim parameter " + what); };
-  if (!(dt > 0 && dt <= 0.1)) return bad("world.time_step must be in (0, 0.1] s, got " + std::to_string(dt));
-  if (p.world.solver_iterations < 1) return bad("world.solver_iterations must be >= 1");
+  // The ranges of planner/settings.h's rows (the flags' and the suite's).
+  if (Status st = CheckSetting(settings::kTimeStep, dt, "sim parameter world.time_step"); !st.ok()) return st;
+  if (Status st = CheckSetting(settings::kSolverIterations, p.world.solver_iterations, "sim parameter world.solver_iterations"); !st.ok())
+    return st;
   if (!(p.material.density > 0) && !(p.material.mass_override > 0))
     return bad("material.density must be > 0 kg/m^3 (or mass_override > 0)");
   if (p.wrench.directions < 1) return bad("wrench.directions must be >= 1");
@@ -127,14 +130,11 @@ Status ValidateSimParams(const SimParams& p) {
 
 Status ApplySimOverrides(const nlohmann::json& j, const std::string& file, const std::string& pointer, SimParams* p) {
   JsonFields f(j, file, pointer);
-  f.Number("time_step", &p->world.time_step, NumberRange::Positive(0.1), "s");
-  f.Int("solver_iterations", &p->world.solver_iterations, 1, 10000);
-  f.Number("density", &p->material.density, NumberRange::Positive(1e5), "kg/m^3");
-  f.Number("friction", &p->material.friction, NumberRange::Closed(0, 10));
-  f.Number("grip_force", &p->material.grip_force, NumberRange::Positive(1e5), "N");
-  f.Int("wrench_directions", &p->wrench.directions, 1, 1000);
-  f.Number("gravity6_hold_time", &p->gravity6.hold_time, NumberRange::Positive(60), "s");
-  f.Number("shake_duration", &p->shake.duration, NumberRange::Positive(60), "s");
+  // Keys and ranges are planner/settings.h's rows (docs/cli.md), shared with the flags.
+  f.Setting(settings::kTimeStep, &p->world.time_step).Setting(settings::kSolverIterations, &p->world.solver_iterations);
+  f.Setting(settings::kDensity, &p->material.density).Setting(settings::kFriction, &p->material.friction);
+  f.Setting(settings::kGripForce, &p->material.grip_force).Setting(settings::kWrenchDirections, &p->wrench.directions);
+  f.Setting(settings::kGravity6HoldTime, &p->gravity6.hold_time).Setting(settings::kShakeDuration, &p->shake.duration);
   f.Enum("close_rule", &p->close.rule, {"settled", "strict"});  // docs/protocols.md
   if (Status st = f.Finish(); !st.ok()) return st;
   // The ranges above keep every protocol at least one step long only together with time_step.

@@ -62,7 +62,7 @@ Expected<SuiteObject> ObjectFromJson(const nlohmann::json& e, std::string base_d
     f.String(key, &mesh);
   }
   f.String("scene", &scene).String("name", &o.name).String("file_hash", &hash, true);
-  f.Number("scale", &o.scale, NumberRange::Positive(1e6)).Enum("units", &units, {"mm", "cm", "m"});
+  f.Setting(settings::kScale, &o.scale).Enum("units", &units, {"mm", "cm", "m"});
   if (paths + (f.Has("scene") ? 1 : 0) != 1) f.Fail("mesh", "give exactly one of \"mesh\" (or \"file\", \"path\") and \"scene\"");
   if (f.Has("scale") && f.Has("units")) f.Fail("units", "give units or scale, not both");
   if (Status st = f.Finish(); !st.ok()) return st.error();
@@ -80,11 +80,9 @@ Status CheckPlannerBlock(const nlohmann::json& j, const std::string& file) {
   double mu = 0, lambda_rel = 0;
   int edges = 0, max_parts = 0;
   std::string order;
-  f.Number("mu", &mu, NumberRange::Closed(0, kMaxSuiteFriction));
-  f.Int("edges", &edges, kMinFrictionConeEdges, kMaxFrictionConeEdges);
+  f.Setting(settings::kMu, &mu).Setting(settings::kEdges, &edges);
   f.Enum("order", &order, {"volume", "com", "tree"});
-  f.Number("lambda_rel", &lambda_rel, NumberRange::Positive(1));
-  f.Int("max_parts", &max_parts, 1, kMaxDecompositionParts);
+  f.Setting(settings::kLambdaRel, &lambda_rel).Setting(settings::kMaxParts, &max_parts);
   return f.Finish();
 }
 
@@ -189,15 +187,12 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   f.String("name", &s.name).String("description", &description, true);
   f.String("source", &source, true).String("source_root", &source_root, true);
   f.StringList("grippers", &s.grippers);
-  f.Int("grasps_per_object", &s.grasps_per_object, 1, kMaxGraspsPerObject);
-  f.Int("candidates", &s.candidates, 1, kMaxSuiteCandidates);
+  f.Setting(settings::kGraspsPerObject, &s.grasps_per_object).Setting(settings::kCandidates, &s.candidates);
   f.Enum("strategy", &s.strategy, {"exhaustive", "first-feasible"});
   f.StringList("protocols", &s.protocols).StringList("presets", &s.presets);
-  f.Uint64("seed", &s.seed).Bool("snapshots", &s.snapshots).Bool("figures", &s.figures);
-  f.Int("image_width", &s.image_width, kMinSuiteImageSize, kMaxSuiteImageSize);
-  f.Int("image_height", &s.image_height, kMinSuiteImageSize, kMaxSuiteImageSize);
-  f.Int("bootstrap_samples", &s.bootstrap_samples, 0, kMaxBootstrapSamples);
-  f.Int("reliability_bins", &s.reliability_bins, 1, kMaxReliabilityBins);
+  f.Setting(settings::kSeed, &s.seed).Bool("snapshots", &s.snapshots).Bool("figures", &s.figures);
+  f.Setting(settings::kImageWidth, &s.image_width).Setting(settings::kImageHeight, &s.image_height);
+  f.Setting(settings::kBootstrapSamples, &s.bootstrap_samples).Setting(settings::kReliabilityBins, &s.reliability_bins);
   f.Known("objects").Known("planner").Known("sim");
   if (Status st = f.Finish(); !st.ok()) return st.error();
   for (size_t i = 0; i < s.protocols.size(); ++i) {

@@ -13,15 +13,7 @@
 
 namespace graspcheck {
 
-// Ranges of a suite's numbers (docs/suite.md): beyond them a suite is refused before any work.
-constexpr int kMaxGraspsPerObject = 10000;
-constexpr int kMaxSuiteCandidates = 100000;   // frames sampled per planning target
-constexpr int kMinSuiteImageSize = 16, kMaxSuiteImageSize = 4096;  // px
-constexpr int kMaxBootstrapSamples = 100000;  // resamples per interval (memory and time grow with it)
-constexpr int kMaxReliabilityBins = 100;
-constexpr double kMaxSuiteFriction = 10.0;    // planner.mu
-constexpr int kMinFrictionConeEdges = 3, kMaxFrictionConeEdges = 64;  // planner.edges
-constexpr int kMaxDecompositionParts = 256;   // planner.max_parts
+// A suite's numbers are checked against planner/settings.h's rows (docs/cli.md) before any work.
 
 struct SuiteObject {
   std::string name;        // unique within the suite; names results

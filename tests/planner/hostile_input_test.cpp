@@ -309,21 +309,23 @@ TEST(HostileJson, IntegersAreExact) {
   EXPECT_FALSE(int_of("h").first.ok());
   EXPECT_EQ(int_of("f").second, 7);
   EXPECT_EQ(int_of("absent").second, -12345);  // absent keeps the default
-  auto seed_of = [&](const char* key) {
-    uint64_t v = 99;
-    JsonFields f(j, "x.json", "");
-    f.Uint64(key, &v);
+  // The seed is the settings table's row (0..2^63-1, as --seed): read into a uint64_t.
+  auto seed_of = [&](const std::string& text, uint64_t* v) {
+    const json s = json::parse("{\"seed\": " + text + "}");
+    JsonFields f(s, "x.json", "");
+    f.Setting(settings::kSeed, v);
     return f.status();
   };
-  EXPECT_FALSE(seed_of("d").ok());  // -1 is not 18446744073709551615
-  EXPECT_FALSE(seed_of("e").ok());  // 1.5 is not 1
-  EXPECT_TRUE(seed_of("b").ok());
-  uint64_t big = 0;
-  const json max_seed = json::parse(R"({"s": 18446744073709551615})");
-  JsonFields f(max_seed, "x.json", "");
-  f.Uint64("s", &big);
-  EXPECT_TRUE(f.status().ok());
-  EXPECT_EQ(big, 18446744073709551615ull);
+  uint64_t v = 99;
+  EXPECT_FALSE(seed_of("-1", &v).ok());  // -1 is not 18446744073709551615
+  EXPECT_FALSE(seed_of("1.5", &v).ok());  // 1.5 is not 1
+  EXPECT_FALSE(seed_of("\"1\"", &v).ok());
+  EXPECT_FALSE(seed_of("18446744073709551615", &v).ok());  // beyond --seed's range
+  EXPECT_EQ(v, 99u);
+  EXPECT_TRUE(seed_of("4294967297", &v).ok());
+  EXPECT_EQ(v, 4294967297ull);
+  EXPECT_TRUE(seed_of("9223372036854775807", &v).ok());
+  EXPECT_EQ(v, 9223372036854775807ull);
 }
 
 TEST(HostileJson, UnknownKeysAndRangesAreNamed) {

@@ -6,7 +6,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <climits>
+#include <cmath>
+
 #include "planner/file_io.h"
+#include "planner/json_util.h"
 #include "planner/plan.h"
 #include "sim/sim_params.h"
 #include "validation/suite.h"
@@ -50,15 +54,71 @@ TEST(SettingsTest, ChoicesAndJsonValues) {
   auto bad = ParseSetting(settings::kContactModel, "wobbly", "--contact-model");
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("point|soft|patch"), std::string::npos);
+  // JSON values go through the strict reader with the same rows (JsonFields::Setting).
   using J = nlohmann::json;
-  EXPECT_EQ(*SettingFromJson(settings::kCandidates, J(150), "/candidates"), 150);
-  EXPECT_FALSE(SettingFromJson(settings::kCandidates, J(1.9), "/candidates").ok());
-  EXPECT_FALSE(SettingFromJson(settings::kCandidates, J(4294967297ull), "/candidates").ok());
-  EXPECT_FALSE(SettingFromJson(settings::kSeed, J(-1), "/seed").ok());
-  EXPECT_FALSE(SettingFromJson(settings::kSeed, J(18446744073709551615ull), "/seed").ok());
-  EXPECT_FALSE(SettingFromJson(settings::kSeed, J("1"), "/seed").ok());
-  EXPECT_FALSE(SettingFromJson(settings::kTimeStep, J(0), "/sim/time_step").ok());
-  EXPECT_DOUBLE_EQ(*SettingFromJson(settings::kTimeStep, J(0.002), "/sim/time_step"), 0.002);
+  auto int_of = [](const IntSetting& s, const J& v) -> Expected<int> {
+    const J j = {{s.key, v}};
+    int out = -7;
+    JsonFields f(j, "s.json", "");
+    if (Status st = f.Setting(s, &out).Finish(); !st.ok()) return st.error();
+    return out;
+  };
+  auto real_of = [](const RealSetting& s, const J& v) -> Expected<double> {
+    const J j = {{s.key, v}};
+    double out = -7;
+    JsonFields f(j, "s.json", "/sim");
+    if (Status st = f.Setting(s, &out).Finish(); !st.ok()) return st.error();
+    return out;
+  };
+  auto seed_of = [](const J& v) {
+    const J j = {{"seed", v}};
+    uint64_t out = 0;
+    JsonFields f(j, "s.json", "");
+    return f.Setting(settings::kSeed, &out).Finish();
+  };
+  EXPECT_EQ(*int_of(settings::kCandidates, J(150)), 150);
+  EXPECT_FALSE(int_of(settings::kCandidates, J(1.9)).ok());
+  EXPECT_FALSE(int_of(settings::kCandidates, J(4294967297ull)).ok());
+  EXPECT_FALSE(seed_of(J(-1)).ok());
+  EXPECT_FALSE(seed_of(J(18446744073709551615ull)).ok());
+  EXPECT_FALSE(seed_of(J("1")).ok());
+  EXPECT_FALSE(real_of(settings::kTimeStep, J(0)).ok());
+  EXPECT_EQ(real_of(settings::kTimeStep, J(0)).error().code, ErrorCode::kSchemaViolation);
+  EXPECT_NE(real_of(settings::kTimeStep, J(0)).error().message.find("s.json: /sim/time_step: must be a number in (0, 0.1] s"),
+            std::string::npos)
+      << real_of(settings::kTimeStep, J(0)).error().message;
+  EXPECT_DOUBLE_EQ(*real_of(settings::kTimeStep, J(0.002)), 0.002);
+}
+
+// Every row read from JSON: each end of its range is accepted, one step beyond each end refused.
+TEST(SettingsTest, JsonReaderTakesEveryRowsRangeExactly) {
+  using J = nlohmann::json;
+  for (const auto& s : AllIntSettings()) {
+    auto read = [&](int64_t v) {
+      const J j = {{s.key, v}};
+      JsonFields f(j, "s.json", "");
+      int out = 0;
+      uint64_t wide = 0;  // the seed's row does not fit an int
+      if (s.max > INT_MAX) return f.Setting(s, &wide).Finish().ok() && wide == static_cast<uint64_t>(v);
+      return f.Setting(s, &out).Finish().ok() && out == v;
+    };
+    EXPECT_TRUE(read(s.min)) << s.key;
+    EXPECT_TRUE(read(s.max)) << s.key;
+    EXPECT_FALSE(read(s.min - 1)) << s.key;
+    if (s.max < INT64_MAX) EXPECT_FALSE(read(s.max + 1)) << s.key;
+  }
+  for (const auto& s : AllRealSettings()) {
+    auto read = [&](double v) {
+      const J j = {{s.key, v}};
+      double out = 0;
+      JsonFields f(j, "s.json", "");
+      return f.Setting(s, &out).Finish().ok();
+    };
+    EXPECT_EQ(read(s.min), !s.min_open) << s.key;
+    EXPECT_TRUE(read(s.max)) << s.key;
+    EXPECT_FALSE(read(s.min - 1e-9 * (1 + std::fabs(s.min)))) << s.key;
+    EXPECT_FALSE(read(s.max * (1 + 1e-9))) << s.key;
+  }
 }
 
 // The table is the documentation of these structs' defaults: they must agree.
@@ -72,6 +132,10 @@ TEST(SettingsTest, DefaultsAgreeWithTheStructsTheyDocument) {
   EXPECT_DOUBLE_EQ(sim.world.time_step, settings::kTimeStep.default_value);
   EXPECT_EQ(sim.world.solver_iterations, settings::kSolverIterations.default_value);
   EXPECT_DOUBLE_EQ(sim.material.density, settings::kDensity.default_value);
+  EXPECT_DOUBLE_EQ(sim.material.friction, settings::kFriction.default_value);  // < 0: the profile's
+  EXPECT_EQ(sim.wrench.directions, settings::kWrenchDirections.default_value);
+  EXPECT_DOUBLE_EQ(sim.gravity6.hold_time, settings::kGravity6HoldTime.default_value);
+  EXPECT_DOUBLE_EQ(sim.shake.duration, settings::kShakeDuration.default_value);
   std::string all;
   for (const auto& p : AllProtocols()) all += (all.empty() ? "" : ",") + p;
   EXPECT_EQ(all, settings::kProtocols.default_value);
