@@ -1,6 +1,6 @@
 // docs/errors.md is the one table of named errors and exit codes: every code of planner/error.h
-// has a row, every row a code, each row's exit code is ExitCodeFor's, and each test it names
-// exists.
+// has a row, every row a code, each row's exit code is ExitCodeFor's, and every row names a
+// test that exists.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,7 +64,10 @@ TEST(ErrorsTable, EveryNamedTestExists) {
   std::string sources;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(GRASPCHECK_SOURCE_DIR) / "tests"))
     if (e.path().extension() == ".cpp") sources += Slurp(e.path());
-  for (const auto& [name, row] : TableRows()) {
+  const auto rows = TableRows();
+  EXPECT_EQ(rows.size(), AllErrorCodes().size());
+  for (const auto& [name, row] : rows) {
+    EXPECT_FALSE(row.test.empty()) << name << ": docs/errors.md names no test that produces it";
     if (row.test.empty()) continue;
     const size_t dot = row.test.find('.');
     const std::string suite = row.test.substr(0, dot), test = row.test.substr(dot + 1);

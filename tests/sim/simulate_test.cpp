@@ -81,6 +81,22 @@ TEST(Simulate, PenetratingStartIsInvalid) {
   EXPECT_FALSE(rec.held_all);
 }
 
+// docs/errors.md's simulation_failed: the bare-stepping benchmark needs a grasp that closes; a
+// grasp beside the box closes on nothing, and Bullet's world says so as a named error.
+TEST(Simulate, BareSteppingOfAGraspThatDoesNotCloseIsSimulationFailed) {
+  auto ctx = BoxContext(20.0, 0.5);
+  ASSERT_TRUE(ctx);
+  auto t = TimeBareStepping(*ctx, PinchAt(Eigen::Vector3d(0.2, 0, 0), 0.5 * kBox.y()), 10);
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.error().code, ErrorCode::kSimulationFailed);
+  EXPECT_EQ(t.error().message, "grasp did not close: missed");
+  EXPECT_EQ(ExitCodeFor(t.error().code), 3);
+  // The same context steps a grasp that closes.
+  auto ok = TimeBareStepping(*ctx, PinchAt(Eigen::Vector3d::Zero(), 0.5 * kBox.y()), 10);
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+  EXPECT_GT(*ok, 0.0);
+}
+
 TEST(Simulate, MissedGraspIsMissed) {
   auto ctx = BoxContext(20.0, 0.5);
   ASSERT_TRUE(ctx);

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
+#include <set>
 #include <regex>
 #include <sstream>
 
@@ -89,6 +91,36 @@ TEST(Run, WritesACompleteFolderAndReportsTheFailingObject) {
     EXPECT_TRUE(fs::exists(fs::path(dir) / (*it)[1].str())) << (*it)[1].str();
   EXPECT_GT(images, 10);
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no network references
+  fs::remove_all(dir);
+}
+
+// docs/errors.md's no_grasp and internal, as a unit's error in the run's results: a unit that
+// planned no grasp and a unit whose planning threw fail by name; the other units still run.
+TEST(Run, APlanWithoutGraspsIsNoGraspAndAThrowingPlanIsInternal) {
+  const std::string dir = FreshDir("no_grasp");
+  Suite suite = SyntheticSuite();
+  suite.objects = {{"box", "/nonexistent/box.obj", "", 1.0, ""},
+                   {"ungraspable", "/nonexistent/ungraspable.obj", "", 1.0, ""},
+                   {"throws", "/nonexistent/throws.obj", "", 1.0, ""}};
+  suite.grippers = {"parallel_jaw"};
+  const RunResults r = MustRun(suite, SyntheticPipeline(), dir);
+  ASSERT_EQ(r.units.size(), 3u);
+  std::map<std::string, const UnitResult*> by_object;
+  for (const auto& u : r.units) by_object[u.object] = &u;
+  ASSERT_EQ(by_object.size(), 3u);
+  EXPECT_TRUE(by_object["box"]->ok);
+  EXPECT_FALSE(by_object["ungraspable"]->ok);
+  EXPECT_EQ(by_object["ungraspable"]->error_code, "no_grasp");
+  EXPECT_EQ(by_object["ungraspable"]->error, "no candidate passed the geometric filters");
+  EXPECT_FALSE(by_object["throws"]->ok);
+  EXPECT_EQ(by_object["throws"]->error_code, "internal");
+  EXPECT_EQ(by_object["throws"]->error, "planning crashed: synthetic: a broken invariant");
+  for (const auto& t : r.trials) EXPECT_EQ(t.object, "box");
+  const auto summary = nlohmann::json::parse(ReadAll(dir + "/summary.json"));
+  EXPECT_EQ(summary["verdict"]["failed_units"], 2);
+  std::set<std::string> codes;
+  for (const auto& u : summary["units"]) codes.insert(u.value("error_code", ""));
+  EXPECT_TRUE(codes.count("no_grasp") && codes.count("internal")) << summary["units"].dump();
   fs::remove_all(dir);
 }
 

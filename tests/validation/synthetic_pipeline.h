@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 #include "planner/file_io.h"
@@ -62,6 +63,8 @@ inline Pipeline SyntheticPipeline(SyntheticOptions opt = {}) {
       }
     }
     if (u.object.name == "bad_mesh") return MakeError(ErrorCode::kEmptyMesh, "synthetic: no triangles");
+    if (u.object.name == "throws") throw std::runtime_error("synthetic: a broken invariant");
+    if (u.object.name == "ungraspable") return PlannedUnit{};  // planned, nothing passed the filters
     std::filesystem::create_directories(std::filesystem::path(out) / unit_dir);
     WriteFileAtomic((std::filesystem::path(out) / unit_dir / "planned.txt").string(), u.key);
     return SyntheticPlan(suite, u);
