@@ -324,12 +324,11 @@ bool IsGraspsFile(const json& j) {
 Expected<GraspFile> ReadGraspFile(const std::string& path) {
   auto text = ReadFile(path);
   if (!text) return text.error();
-  json j;
-  try {
-    j = json::parse(*text);
-  } catch (const std::exception& e) {
-    return Bad(path + ": not valid JSON: " + e.what());
-  }
+  // The one safe parser: a bounded depth (a deep "object" used to overflow the stack when
+  // copied), duplicate keys refused.
+  auto parsed = ParseJsonText(*text, path);
+  if (!parsed) return parsed.error();
+  const json& j = *parsed;
   if (!IsGraspsFile(j)) return Bad(path + ": not a graspcheck grasps.json");
   GraspFile file;
   auto& i = file.info;
@@ -377,12 +376,9 @@ Expected<std::vector<GraspCandidate>> ReadExternalGrasps(const std::string& path
   const std::string ext = std::filesystem::path(path).extension().string();
   const std::string trimmed = Trim(*text);
   if (ext == ".json" || (!trimmed.empty() && (trimmed[0] == '[' || trimmed[0] == '{'))) {
-    json j;
-    try {
-      j = json::parse(*text);
-    } catch (const std::exception& e) {
-      return Bad(path + ": not valid JSON: " + e.what());
-    }
+    auto parsed = ParseJsonText(*text, path);
+    if (!parsed) return parsed.error();
+    const json& j = *parsed;
     if (IsGraspsFile(j)) {
       auto file = ReadGraspFile(path);
       if (!file) return file.error();

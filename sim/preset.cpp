@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "planner/json_util.h"
 #include "sim/close_phase_internal.h"
 #include "sim/strict_json_internal.h"
 
@@ -171,13 +172,11 @@ Expected<Preset> LoadPresetFile(const std::string& path) {
   if (!in) return MakeError(ErrorCode::kFileNotFound, "cannot open preset file " + path);
   std::stringstream ss;
   ss << in.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(ss.str());
-  } catch (const std::exception& e) {
-    return MakeError(ErrorCode::kInvalidPreset, "preset " + path + ": not JSON: " + e.what());
-  }
-  return PresetFromJson(j, path);
+  // The one safe parser (planner/json_util.h): nesting bounded (a deep "sources" was copied,
+  // recursively), duplicate keys refused.
+  auto j = ParseJsonText(ss.str(), "preset " + path, ErrorCode::kInvalidPreset);
+  if (!j) return j.error();
+  return PresetFromJson(*j, path);
 }
 
 nlohmann::json ToJson(const Preset& p) {

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "planner/file_io.h"
+#include "planner/grasp_io.h"
 #include "planner/gripper.h"
 #include "planner/json_util.h"
 #include "planner/mesh_io.h"
@@ -269,6 +270,33 @@ TEST(HostileJson, DeepNestingIsALimitNotAStackOverflow) {
   EXPECT_TRUE(ParseJsonText("{\"s\": \"" + std::string(1000, '[') + "\"}", "s.json").ok());
   EXPECT_TRUE(ParseJsonText(Nested(kMaxJsonDepth), "limit.json").ok());
   EXPECT_FALSE(ParseJsonText(Nested(kMaxJsonDepth + 1), "over.json").ok());
+}
+
+// Grasp files (ours and other planners'): a deep value was copied recursively and overflowed
+// the stack (SIGSEGV in nlohmann::json's copy); now the one safe parser refuses it at once.
+TEST(HostileGrasps, DeepNestingIsALimitNotAStackOverflow) {
+  Dir d;
+  const std::string ours = d.File("grasps.json", "{\"format\": \"graspcheck.grasps\", \"object\": " + Nested(200000) + "}");
+  const std::string theirs = d.File("theirs.json", "{\"grasps\": " + Nested(200000) + "}");
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto a = ReadGraspFile(ours);
+  const auto b = ReadExternalGrasps(theirs);
+  const auto c = ReadExternalGrasps(ours);
+  EXPECT_LT(SecondsSince(t0), kPromptSeconds);
+  for (const Error* e : {a.ok() ? nullptr : &a.error(), b.ok() ? nullptr : &b.error(), c.ok() ? nullptr : &c.error()}) {
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->code, ErrorCode::kLimitExceeded) << e->ToString();
+    EXPECT_TRUE(Contains(e->message, "JSON nested deeper than " + std::to_string(kMaxJsonDepth))) << e->message;
+  }
+  // A duplicate key in a grasp file is named, not last-one-wins.
+  const auto dup = ReadExternalGrasps(d.File("dup.json", R"({"grasps": [{"position": [0, 0, 0], "position": [1, 0, 0]}]})"));
+  ASSERT_FALSE(dup.ok());
+  EXPECT_EQ(dup.error().code, ErrorCode::kSchemaViolation);
+  EXPECT_TRUE(Contains(dup.error().message, "/grasps/0/position: duplicate key")) << dup.error().message;
+  // Not JSON stays unreadable_format.
+  const auto broken = ReadGraspFile(d.File("broken.json", "{\"format\": "));
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error().code, ErrorCode::kUnreadableFormat);
 }
 
 TEST(HostileJson, DuplicateKeysAreNamedWithTheirPointer) {

@@ -79,6 +79,35 @@ TEST(PresetLoader, UnknownFieldIsANamedError) {
   EXPECT_NE(p.error().message.find("disturbances[0]: unknown field 'dirs'"), std::string::npos) << p.error().message;
 }
 
+// A preset file is read by the one safe parser (planner/json_util.h), as every JSON input:
+// nesting bounded, duplicate keys named, not JSON stays invalid_preset.
+TEST(PresetLoader, DeepDuplicateAndBrokenFilesAreNamed) {
+  const std::string dir = ::testing::TempDir();
+  auto load = [&](const std::string& name, const std::string& text) {
+    const std::string path = dir + "/" + name;
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    EXPECT_NE(f, nullptr);
+    std::fwrite(text.data(), 1, text.size(), f);
+    std::fclose(f);
+    auto p = LoadPresetFile(path);
+    std::remove(path.c_str());
+    return p;
+  };
+  const auto deep = load("deep.json", "{\"name\": \"x\", \"sources\": " + std::string(200000, '[') +
+                                          std::string(200000, ']') + ", \"disturbances\": [], \"success\": {}}");
+  ASSERT_FALSE(deep.ok());
+  EXPECT_EQ(deep.error().code, ErrorCode::kLimitExceeded) << deep.error().ToString();
+  EXPECT_NE(deep.error().message.find("deep.json: JSON nested deeper than"), std::string::npos) << deep.error().message;
+  const auto dup = load("dup.json", R"({"name": "x", "name": "y", "disturbances": [], "success": {}})");
+  ASSERT_FALSE(dup.ok());
+  EXPECT_EQ(dup.error().code, ErrorCode::kSchemaViolation) << dup.error().ToString();
+  EXPECT_NE(dup.error().message.find("/name: duplicate key"), std::string::npos) << dup.error().message;
+  const auto broken = load("broken.json", "{\"name\": ");
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error().code, ErrorCode::kInvalidPreset);
+  EXPECT_NE(broken.error().message.find("not valid JSON"), std::string::npos) << broken.error().message;
+}
+
 TEST(PresetLoader, TypesAndRangesAreExact) {
   const char* bad[] = {
       // a string where a number belongs

@@ -113,6 +113,26 @@ TEST_F(HostileCli, XacroGripperSaysXacro) {
 }
 
 
+// Every command reading a JSON file refuses one nested 200,000 deep at once, with exit 2, naming
+// the file: a grasps.json (validate), a contacts file (quality), a decompose folder's
+// decomposition.json (render decomposition: its walk recursed), a preset file (validate --preset).
+TEST_F(HostileCli, DeepJsonIsALimitAtEveryCommand) {
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const std::string grasps = File("grasps.json", "{\"format\": \"graspcheck.grasps\", \"object\": " + deep + "}");
+  Expect("validate " + grasps + " --out " + Path("v"), 2, {"limit_exceeded", grasps, "nested deeper than"});
+  const std::string contacts = File("contacts.json", "{\"mu\": 0.5, \"contacts\": " + deep + "}");
+  Expect("quality " + contacts, 2, {"limit_exceeded", contacts, "nested deeper than"});
+  fs::create_directories(dir_ / "dec");
+  File("dec/decomposition.json", "{\"components\": " + deep + "}");
+  File("dec/component_a.obj", ReadFile(AssetDirectory() + "/objects/box.obj").value());
+  Expect("render decomposition " + Path("dec") + " -o " + Path("d.png"), 2, {"limit_exceeded", "decomposition.json", "nested deeper than"});
+  const std::string preset = File("deep_preset.json", "{\"name\": \"x\", \"sources\": " + deep + "}");
+  const std::string plan = Path("plan");
+  ASSERT_EQ(RunGraspcheck("plan " + AssetDirectory() + "/objects/box.obj --candidates 20 --out " + plan).code, 0);
+  Expect("validate " + plan + "/grasps.json --grasps 1 --preset " + preset + " --out " + Path("p"), 2,
+         {"limit_exceeded", "deep_preset.json", "nested deeper than"});
+}
+
 // `n` contacts on a sphere (a Fibonacci lattice), each its own finger, as a contacts file.
 std::string SphereContactsJson(int n) {
   nlohmann::json cs = nlohmann::json::array();

@@ -42,7 +42,6 @@ Expected<LoadedMesh> Load(const std::string& path, const DecomposeArgs& a) {
   return LoadMesh(path, options);
 }
 
-int ExitFor(const Error& e) { return e.code == ErrorCode::kIoError ? kExitIoError : kExitInputError; }
 
 void PrintScore(const std::string& label, const DecompositionScore& s) {
   std::printf("%s: parts %d, H %.3f mm (%.3f %% of diagonal; protrude %.3f mm, missed %.3f mm), IoU %.4f "
@@ -63,13 +62,13 @@ int RunEvaluate(const DecomposeArgs& args) {
   const auto& pos = args.inputs;
   if (pos.size() < 2) return Fail(kExitUsage, "decompose --evaluate needs MESH and at least one PARTS.obj");
   auto object = Load(pos[0], args);
-  if (!object) return Fail(ExitFor(object.error()), pos[0] + ": " + object.error().ToString());
+  if (!object) return Fail(ExitCodeFor(object.error().code), pos[0] + ": " + object.error().ToString());
   std::vector<TriangleMesh> hulls;
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = 1; i < pos.size(); ++i) {
     // Parts are in the object's units: the same scale.
     auto part = Load(pos[i], args);
-    if (!part) return Fail(ExitFor(part.error()), pos[i] + ": " + part.error().ToString());
+    if (!part) return Fail(ExitCodeFor(part.error().code), pos[i] + ": " + part.error().ToString());
     // A file may hold several hulls (one OBJ with many objects): split into connected pieces.
     for (auto& c : ConnectedComponents(part->mesh)) hulls.push_back(std::move(c));
   }
@@ -145,10 +144,10 @@ int RunDecompose(const std::vector<std::string>& argv) {
   const DecomposeArgs& args = a;
   const std::string path = a.inputs[0];
   auto loaded = Load(path, args);
-  if (!loaded) return Fail(ExitFor(loaded.error()), path + ": " + loaded.error().ToString());
+  if (!loaded) return Fail(ExitCodeFor(loaded.error().code), path + ": " + loaded.error().ToString());
   for (const auto& w : loaded->report.warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   auto d = DecomposeConvex(loaded->mesh, params);
-  if (!d) return Fail(ExitFor(d.error()), path + ": " + d.error().ToString());
+  if (!d) return Fail(ExitCodeFor(d.error().code), path + ": " + d.error().ToString());
   const std::string& out = a.out;
   if (auto st = WriteDecomposition(*d, out, path, HashMesh(loaded->mesh)); !st) return Fail(kExitIoError, st.error().ToString());
   double worst = 0;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/file_io.h"
+#include "planner/json_util.h"
 #include "planner/quality_input.h"
 #include "validation/cli/command.h"
 #include "validation/cli/parse.h"
@@ -38,13 +39,10 @@ int RunQuality(const std::vector<std::string>& argv) {
     return Fail(MakeError(ErrorCode::kLimitExceeded, path + " has " + std::to_string(text->size()) +
                                                          " bytes; a contacts file may have at most " +
                                                          std::to_string(kMaxContactsFileBytes) + " (docs/errors.md)"));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::exception& e) {
-    return Fail(kExitInputError, "unreadable_format: " + path + " is not valid JSON: " + e.what());
-  }
-  Expected<QualityInput> in = QualityInputFromJson(j);
+  // The one safe parser: bounded nesting, duplicate keys refused (exit 2), else not JSON (exit 3).
+  auto j = ParseJsonText(*text, path);
+  if (!j) return Fail(j.error());
+  Expected<QualityInput> in = QualityInputFromJson(*j);
   if (!in) return Fail(kExitInputError, path + ": " + in.error().ToString());
   in->params.use_reference_epsilon = reference;
   in->params.compute_volume = !no_volume;

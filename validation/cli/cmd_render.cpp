@@ -16,6 +16,7 @@
 #include "planner/decomposition_io.h"
 #include "planner/file_io.h"
 #include "planner/grasp_io.h"
+#include "planner/json_util.h"
 #include "planner/gripper.h"
 #include "planner/scene_io.h"
 #include "planner/mass_properties_robust.h"
@@ -211,12 +212,16 @@ int RenderObject(const std::vector<std::string>& pos, const Common& c, bool axes
 }
 
 // Component and hull OBJs of a decomposition folder: the order of decomposition.json when it
-// names them, else file-name order; files whose name contains "hull" are hulls.
-void FindDecompositionFiles(const fs::path& dir, std::vector<std::string>* components, std::vector<std::string>* hulls) {
+// names them, else file-name order; files whose name contains "hull" are hulls. A
+// decomposition.json nested beyond the JSON limit is an error (the walk below recurses); one
+// that is not JSON is ignored, as before.
+Status FindDecompositionFiles(const fs::path& dir, std::vector<std::string>* components, std::vector<std::string>* hulls) {
   std::vector<std::string> named;
   auto text = ReadFile((dir / "decomposition.json").string());
   if (text) {
-    const auto j = nlohmann::json::parse(*text, nullptr, false);
+    auto parsed = ParseJsonText(*text, (dir / "decomposition.json").string());
+    if (!parsed && parsed.error().code == ErrorCode::kLimitExceeded) return parsed.error();
+    const nlohmann::json j = parsed ? std::move(*parsed) : nlohmann::json(nlohmann::json::value_t::discarded);
     std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& v) {
       if (v.is_string()) {
         const std::string s = v.get<std::string>();
@@ -232,7 +237,7 @@ void FindDecompositionFiles(const fs::path& dir, std::vector<std::string>* compo
     components->push_back((dir / ComponentObjName(k)).string());
     if (fs::exists(dir / ComponentHullObjName(k))) hulls->push_back((dir / ComponentHullObjName(k)).string());
   }
-  if (!components->empty()) return;
+  if (!components->empty()) return Ok{};
   for (const auto& s : named) {
     const fs::path p = fs::path(s).is_absolute() ? fs::path(s) : dir / s;
     if (fs::exists(p) && std::find(files.begin(), files.end(), p.string()) == files.end()) files.push_back(p.string());
@@ -247,6 +252,7 @@ void FindDecompositionFiles(const fs::path& dir, std::vector<std::string>* compo
     const std::string name = fs::path(f).filename().string();
     (name.find("hull") != std::string::npos ? hulls : components)->push_back(f);
   }
+  return Ok{};
 }
 
 int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c, bool hulls_on,
@@ -272,7 +278,7 @@ int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a
     return RenderAndWrite(std::move(scene), c);
   }
   std::vector<std::string> comp_files, hull_files;
-  FindDecompositionFiles(pos[0], &comp_files, &hull_files);
+  if (Status st = FindDecompositionFiles(pos[0], &comp_files, &hull_files); !st.ok()) return Fail(st.error());
   if (comp_files.empty() && hull_files.empty())
     return Fail(kExitInputError, "render decomposition: no component OBJ files in " + pos[0]);
   for (const auto& f : comp_files) {

@@ -96,13 +96,11 @@ int RunValidate(const std::vector<std::string>& argv) {
   } wait_on_exit;
   std::vector<std::string> notes;
   auto job = MakeValidationJob(in, params, &notes);
-  if (!job) return Fail(job.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
-                        job.error().ToString());
+  if (!job) return Fail(job.error());  // docs/errors.md's exit code (a schema or limit error: 2)
   job->protocols = protocols;
   if (!preset_list.empty()) {
     auto presets = ResolvePresets(SplitPresetList(preset_list), AssetDirectory());
-    if (!presets) return Fail(presets.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
-                              "--preset: " + presets.error().ToString());
+    if (!presets) return Fail(presets.error(), "--preset");
     job->presets = std::move(*presets);
   }
   for (const auto& n : notes) std::fprintf(stderr, "graspcheck: note: %s\n", n.c_str());
