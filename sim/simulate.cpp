@@ -11,6 +11,8 @@
 #include <random>
 #include <time.h>
 
+#include "planner/json_util.h"
+#include "planner/settings.h"
 #include "sim/bullet_world.h"
 #include "sim/close_phase_internal.h"
 
@@ -786,9 +788,12 @@ struct ProtocolRun {
 
 namespace {
 
-// A suite "sim" number (docs/suite.md).
-Status SuiteNumber(const nlohmann::json& v, const char* key, double* x) {
-  if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, std::string("suite sim.") + key + " must be a number");
+// A suite "sim" number (docs/suite.md), in its row's range (planner/settings.h, the one home
+// of the ranges, as ApplySimOverrides reads them).
+Status SuiteNumber(const nlohmann::json& v, const RealSetting& row, double* x) {
+  const std::string where = std::string("suite sim.") + row.key;
+  if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, where + " must be a number");
+  if (Status st = CheckSetting(row, v.get<double>(), where); !st.ok()) return st;
   *x = v.get<double>();
   return Ok{};
 }
@@ -801,16 +806,20 @@ Status SetCloseRule(const nlohmann::json& v, SimParams* p) {
 }
 
 Status SetGravity6HoldTime(const nlohmann::json& v, SimParams* p) {
-  return SuiteNumber(v, "gravity6_hold_time", &p->gravity6.hold_time);
+  return SuiteNumber(v, settings::kGravity6HoldTime, &p->gravity6.hold_time);
 }
 
 Status SetShakeDuration(const nlohmann::json& v, SimParams* p) {
-  return SuiteNumber(v, "shake_duration", &p->shake.duration);
+  return SuiteNumber(v, settings::kShakeDuration, &p->shake.duration);
 }
 
+// An exact integer in the row's range (no truncation, no int overflow).
 Status SetWrenchDirections(const nlohmann::json& v, SimParams* p) {
-  double x = 0;
-  if (auto st = SuiteNumber(v, "wrench_directions", &x); !st.ok()) return st;
+  const IntSetting& row = settings::kWrenchDirections;
+  int64_t x = 0;
+  std::string why;
+  if (!JsonToInt64(v, row.min, row.max, &x, &why))
+    return MakeError(ErrorCode::kInvalidArgument, std::string("suite sim.") + row.key + " " + why);
   p->wrench.directions = static_cast<int>(x);
   return Ok{};
 }
