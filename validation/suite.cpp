@@ -195,13 +195,9 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   f.Setting(settings::kBootstrapSamples, &s.bootstrap_samples).Setting(settings::kReliabilityBins, &s.reliability_bins);
   f.Known("objects").Known("planner").Known("sim");
   if (Status st = f.Finish(); !st.ok()) return st.error();
-  for (size_t i = 0; i < s.protocols.size(); ++i) {
-    if (std::find(AllProtocols().begin(), AllProtocols().end(), s.protocols[i]) == AllProtocols().end()) {
-      std::string known;
-      for (const auto& p : AllProtocols()) known += (known.empty() ? "" : ", ") + p;
-      return SchemaError(file, JsonPointerChild("/protocols", i), "unknown protocol \"" + s.protocols[i] + "\" (known: " + known + ")");
-    }
-  }
+  for (size_t i = 0; i < s.protocols.size(); ++i)  // the registry's names (sim/protocol_registry.h)
+    if (Status st = CheckProtocols({s.protocols[i]}); !st.ok())
+      return SchemaError(file, JsonPointerChild("/protocols", i), st.error().message);
   for (auto& p : s.presets)  // a preset file (not a bundled name) resolves against the suite
     if (p.find('/') != std::string::npos || (p.size() > 5 && p.substr(p.size() - 5) == ".json")) p = Resolve(base_dir, p);
   if (!s.presets.empty())

@@ -84,7 +84,7 @@ TEST_F(HostileCli, SuiteTyposAreSchemaErrorsWithExit2) {
   const std::string out = " --out " + Path("out");
   Expect("run " + Suite("\"candidates\": 10, \"candidates\": 20") + out, 2, {"schema_violation", "/candidates: duplicate key"});
   Expect("run " + Suite("\"candidates\": 4294967297") + out, 2, {"/candidates: must be an integer in [1, 100000]"});
-  Expect("run " + Suite("\"protocols\": [\"close\", \"bogus\"]") + out, 2, {"/protocols/1: unknown protocol \"bogus\""});
+  Expect("run " + Suite("\"protocols\": [\"close\", \"bogus\"]") + out, 2, {"/protocols/1: unknown protocol 'bogus'"});
   Expect("run " + Suite("\"planner\": {\"edgess\": 8}") + out, 2, {"/planner/edgess: unknown key"});
   Expect("run " + Suite("\"sim\": {\"time_step\": 0}") + out, 2, {"/sim/time_step: must be a number in (0, 0.1] s"});
   Expect("run " + Suite("\"sim\": {\"solver_iterations\": 1e12}") + out, 2, {"/sim/solver_iterations:"});

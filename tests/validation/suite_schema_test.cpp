@@ -75,7 +75,7 @@ TEST_F(SuiteSchema, NumbersAreNotCoerced) {
 
 TEST_F(SuiteSchema, UnknownNamesAreErrors) {
   ExpectRefused("\"planner\": {\"frobnicate\": 1}", "/planner/frobnicate: unknown key");
-  ExpectRefused("\"protocols\": [\"close\", \"bogus\"]", "/protocols/1: unknown protocol \"bogus\"");
+  ExpectRefused("\"protocols\": [\"close\", \"bogus\"]", "/protocols/1: unknown protocol 'bogus'");
   ExpectRefused("\"strategy\": \"fastest\"", "/strategy: must be one of exhaustive, first-feasible");
   ExpectRefused("\"objects\": []", "/objects: duplicate key");  // the base suite has its own "objects"
   const std::string path = dir_ + "/o.json";

@@ -47,11 +47,12 @@ TEST(Suite, BadSuitesGetNamedErrors) {
   EXPECT_EQ(write("{\"grasps_per_object\": 0}").error().code, ErrorCode::kSchemaViolation);
   EXPECT_EQ(write("{\"seed\": \"x\"}").error().code, ErrorCode::kSchemaViolation);
   EXPECT_EQ(LoadSuite(dir + "/missing.json", kAssets).error().code, ErrorCode::kFileNotFound);
-  // Protocol names are the registry's (sim/protocol_registry.h); the error names the known ones.
+  // Protocol names are the registry's (sim/protocol_registry.h); the error names the known ones,
+  // as a schema error with the value's JSON pointer (issue 18).
   auto protocol = write("{\"protocols\": [\"close\", \"gravity\"]}");
   ASSERT_FALSE(protocol.ok());
-  EXPECT_EQ(protocol.error().code, ErrorCode::kInvalidArgument);
-  EXPECT_NE(protocol.error().message.find("suite protocols: unknown protocol 'gravity' (known: close, gravity6, shake, "
+  EXPECT_EQ(protocol.error().code, ErrorCode::kSchemaViolation);
+  EXPECT_NE(protocol.error().message.find("s.json: /protocols/1: unknown protocol 'gravity' (known: close, gravity6, shake, "
                                           "wrench, lift)"),
             std::string::npos)
       << protocol.error().message;
