@@ -61,6 +61,11 @@ find_package(Qhull REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 2 REQUIRED)  # the command line (validation/cli), header-only
+# The field's grasp files (validation/dataset_*.cpp, docs/datasets.md): ACRONYM HDF5 (libhdf5's C
+# API), isaac_grasp YAML (yaml-cpp), .npz members (minizip).
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
 set(GRASPCHECK_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # Every library sees headers as "planner/mesh.h", "sim/world.h", ...

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config ccache
   libbullet-dev libbullet-extras-dev libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libassimp-dev liburdfdom-dev libosmesa6-dev libqhull-dev libpng-dev libdeflate-dev libstb-dev libcairo2-dev
-  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev fonts-dejavu-core tmux
+  nlohmann-json3-dev libcli11-dev libhdf5-dev libyaml-cpp-dev libminizip-dev libgtest-dev libbenchmark-dev fonts-dejavu-core tmux
   python3 python3-dev python3-numpy python3-pybind11 pybind11-dev python3-pytest git
   clang libclang-rt-14-dev llvm-14
 )

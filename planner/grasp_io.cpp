@@ -12,6 +12,7 @@
 #include "planner/file_io.h"
 #include "planner/metrics.h"
 #include "planner/scene_io.h"
+#include "planner/strings.h"
 #include "planner/version.h"
 
 namespace graspcheck {
@@ -58,22 +59,6 @@ FilterCounts CountsFromJson(const json& j) {
   c.force_closure_failed = j.value("force_closure_failed", 0);
   c.feasible = j.value("feasible", 0);
   return c;
-}
-
-std::string Trim(std::string s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  size_t i = 0;
-  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-  return s.substr(i);
-}
-
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::stringstream ss(line);
-  while (std::getline(ss, cell, ',')) out.push_back(Trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
 }
 
 GraspCandidate ExternalCandidate(int id, const Eigen::Isometry3d& X_OG, double opening) {

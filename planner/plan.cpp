@@ -101,6 +101,20 @@ struct Evaluation {
   std::string contact_failure;
 };
 
+void EvaluateAtPose(const PlanningProblem& problem, const MeshBvh& target_O, const PlanParams& params,
+                    const QualityParams& quality, const TriangleMesh& target_mesh, Evaluation* ev);
+
+// The metric parameters a plan uses: mu <= 0 is the gripper's friction, rho <= 0 the problem's,
+// the whole object's COM.
+QualityParams ResolvedQuality(const PlanningProblem& problem, const PlanParams& params) {
+  QualityParams quality = params.quality;
+  if (!(quality.mu > 0)) quality.mu = problem.gripper->profile.friction;
+  if (!(quality.rho > 0)) quality.rho = problem.rho;
+  quality.p_OScm_O = problem.object_mass.p_OScm_O;
+  quality.compute_volume = params.compute_volume;
+  return quality;
+}
+
 Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& target_O, const MassProperties& target_mass,
                              const PrincipalExtent& extent, const SamplingParams& sampling, const PlanParams& params,
                              const QualityParams& quality, const TriangleMesh& target_mesh, int component, int id) {
@@ -123,6 +137,18 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
                        " mm short of the sampled grasp centre (it would hit the object)";
     return ev;
   }
+  EvaluateAtPose(problem, target_O, params, quality, target_mesh, &ev);
+  return ev;
+}
+
+// Filters and metrics of ev->candidate at its pose X_OG (id, component, q_open set).
+void EvaluateAtPose(const PlanningProblem& problem, const MeshBvh& target_O, const PlanParams& params,
+                    const QualityParams& quality, const TriangleMesh& target_mesh, Evaluation* evaluation) {
+  const CollisionCache& cache = Cache(problem);
+  const GripperModel& model = *problem.gripper;
+  Evaluation& ev = *evaluation;
+  GraspCandidate& c = ev.candidate;
+  const int id = c.id;
 
   // 1. Contacts: close the fingers onto the target.
   const ClosureResult closure = CloseFingers(model, cache.gripper, target_O, c.X_OG, cache.q_open);
@@ -133,7 +159,7 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
     c.filters.contacts = Verdict::kFail;
     c.filters.reason = "contacts: " + closure.reason;
     ev.contact_failure = closure.reason;
-    return ev;
+    return;
   }
   c.filters.contacts = Verdict::kPass;
 
@@ -169,7 +195,7 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
   if (!hit.empty()) {
     c.filters.collision = Verdict::kFail;
     c.filters.reason = "collision: " + hit;
-    return ev;
+    return;
   }
   c.filters.collision = Verdict::kPass;
 
@@ -184,7 +210,7 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
       c.filters.reachability = Verdict::kFail;
       c.filters.reason = "reachability: no IK solution within joint limits (best " + std::to_string(r.position_error * 1000) +
                          " mm, " + std::to_string(r.orientation_error) + " rad)";
-      return ev;
+      return;
     }
     c.filters.reachability = Verdict::kPass;
   } else {
@@ -196,13 +222,12 @@ Evaluation EvaluateCandidate(const PlanningProblem& problem, const MeshBvh& targ
   if (!q) {
     c.filters.force_closure = Verdict::kFail;
     c.filters.reason = "force closure: " + q.error().message;
-    return ev;
+    return;
   }
   c.quality = *q;
   c.filters.force_closure = q->force_closure ? Verdict::kPass : Verdict::kFail;
   if (!q->force_closure) c.filters.reason = "force closure: origin not strictly inside the wrench hull";
   c.score = RankingScore(c.quality, params.ranking_metric);
-  return ev;
 }
 
 }  // namespace
@@ -293,11 +318,7 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
   const MassProperties& target_mass = target.target_mass.volume > 0 ? target.target_mass : problem.object_mass;
   const PrincipalExtent extent = ComputePrincipalExtent(target_mesh, target_mass);
 
-  QualityParams quality = params.quality;
-  if (!(quality.mu > 0)) quality.mu = problem.gripper->profile.friction;
-  if (!(quality.rho > 0)) quality.rho = problem.rho;
-  quality.p_OScm_O = problem.object_mass.p_OScm_O;
-  quality.compute_volume = params.compute_volume;
+  const QualityParams quality = ResolvedQuality(problem, params);
 
   SamplingParams sampling;
   sampling.seed = params.seed;
@@ -412,6 +433,40 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
   };
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+std::vector<GraspCandidate> ScoreGraspsAtPoses(const PlanningProblem& problem, const std::vector<Isometry3d>& X_OG,
+                                               const PlanParams& params) {
+  const CollisionCache& cache = Cache(problem);
+  const QualityParams quality = ResolvedQuality(problem, params);
+  std::vector<GraspCandidate> out(X_OG.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&]() {
+    for (size_t i = next++; i < X_OG.size(); i = next++) {
+      Evaluation ev;
+      ev.candidate.id = static_cast<int>(i);
+      ev.candidate.X_OG = X_OG[i];
+      ev.candidate.q_open = cache.q_open;
+      ev.candidate.q_grasp = cache.q_open;
+      EvaluateAtPose(problem, cache.object_O, params, quality, problem.object_O, &ev);
+      GraspCandidate& c = ev.candidate;
+      if (c.filters.contacts == Verdict::kPass && c.filters.force_closure == Verdict::kNotEvaluated) {
+        // Collision or reachability rejected the pose first: its metrics still come from its contacts.
+        auto q = EvaluateGraspQuality(c.contacts, quality, &problem.object_O);
+        if (q) {
+          c.quality = *q;
+          c.score = RankingScore(c.quality, params.ranking_metric);
+        }
+      }
+      out[i] = std::move(ev.candidate);
+    }
+  };
+  const int threads = std::max(1, std::min<int>(params.threads, std::max<int>(1, static_cast<int>(X_OG.size()))));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  return out;
 }
 
 }  // namespace graspcheck

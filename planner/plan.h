@@ -118,4 +118,15 @@ Expected<PlanningProblem> MakePlanningProblem(const Scene& scene, const LoadOpti
 // Plans on a target. The whole object: PlanTarget{&problem.object_O, problem.object_mass, -1}.
 PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, const PlanParams& params);
 
+// Grasps given by their palm poses X_OG (another planner's, a dataset's), scored on the whole
+// object as PlanGrasps scores its candidates: the fingers close from the open configuration with
+// the planner's contact computation, then the filters (contacts, collision, reachability, force
+// closure) and every metric from the contacts closing found, with params' quality settings (also
+// where collision or reachability rejects the pose: filters.force_closure stays not evaluated). Where
+// closing finds no contact, filters.contacts is kFail with the reason and the metrics are not
+// computed (quality left default: callers report them as null, never as 0). Candidate k has id k;
+// no ranking. Identical results for any params.threads.
+std::vector<GraspCandidate> ScoreGraspsAtPoses(const PlanningProblem& problem, const std::vector<Eigen::Isometry3d>& X_OG,
+                                               const PlanParams& params);
+
 }  // namespace graspcheck

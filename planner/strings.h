@@ -1,6 +1,8 @@
 // Small string helpers shared by the command line, the benches, the report and the plots.
 #pragma once
 
+#include <cctype>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,24 @@ inline std::vector<std::string> SplitList(const std::string& s, char separator =
     if (end > begin) out.push_back(s.substr(begin, end - begin));
     begin = end + 1;
   }
+  return out;
+}
+
+// Without leading and trailing white space.
+inline std::string Trim(std::string s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  size_t i = 0;
+  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+  return s.substr(i);
+}
+
+// One CSV line's cells, trimmed, empty ones kept ("a,,b," -> {"a", "", "b", ""}); no quoting.
+inline std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) out.push_back(Trim(cell));
+  if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
 

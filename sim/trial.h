@@ -72,6 +72,11 @@ struct TrialRecord {
   // Protocol presets (sim/preset.h): {name: {verdict, held, graded quantities}}; written only
   // when presets ran (an empty object is not written).
   nlohmann::json presets = nlohmann::json::object();
+  // Imported grasps (validation/dataset_grasps.h): the dataset's own label next to the verdicts,
+  // {"format", "label_name", "label", ...}; written only when the grasp came from a dataset file.
+  nlohmann::json dataset = nlohmann::json::object();
+  // Why `metrics` are null: an imported grasp where closing the gripper found no contact.
+  std::string metrics_reason;
   double wall_time = 0;              // s
 };
 

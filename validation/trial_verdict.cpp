@@ -55,6 +55,7 @@ bool TrialMetric(const TrialRecord& t, const std::string& name, double* value) {
     *value = t.metrics[name].get<double>();
     return true;
   }
+  if (t.metrics.is_object() && t.metrics.contains(name) && t.metrics[name].is_null()) return false;  // null: not scored
   if (name == "epsilon") {
     *value = t.epsilon;
     return true;

@@ -18,6 +18,8 @@
 #include "planner/plan.h"
 #include "planner/plan_loop.h"
 #include "planner/scene_io.h"
+#include "planner/quality.h"
+#include "validation/dataset_grasps.h"
 #include "validation/results_folder.h"
 #include "validation/suite.h"
 #include "validation/trials_jsonl.h"
@@ -39,16 +41,81 @@ TrialRecord ErrorRecord(const ValidationJob& job, const GraspCandidate& g, const
   return r;
 }
 
+// An imported grasp's record: the dataset's label, and null metrics with the reason where closing
+// found no contact (never 0).
+void AddImportInfo(const ValidationJob& job, size_t i, TrialRecord* rec) {
+  if (i < job.dataset_labels.size() && !job.dataset_labels[i].empty()) rec->dataset = job.dataset_labels[i];
+  if (i < job.unscored_reasons.size() && !job.unscored_reasons[i].empty()) {
+    nlohmann::json nulls = nlohmann::json::object();
+    for (const auto& [k, v] : rec->metrics.items()) nulls[k] = nullptr;
+    rec->metrics = nulls;
+    rec->metrics_reason = job.unscored_reasons[i];
+  }
+}
+
 // The job for `scene` and `grasps`; `planned` (a grasps.json's object, or null) must match the
 // mesh loaded now and fills the material where `params` leave it unset.
+// Where the grasps come from besides a grasps.json: imported ones are scored by closing.
+struct ImportSource {
+  bool imported = false;                 // not from a grasps.json: score by closing
+  const DatasetGrasps* dataset = nullptr;  // a dataset file (else `grasps` are given)
+  std::string frame;                     // its poses' frame ("" = the file's)
+  int threads = 1;
+};
+
+// Scores the imported grasps at their poses with the planner's own closing and metrics (the plan
+// defaults: the gripper's friction, soft-finger contacts); where closing touches nothing the
+// reason is kept and the metrics are left for the records to report as null. Metrics come from
+// the contacts even where a later filter (collision, reachability) rejects the pose.
+void ScoreImported(const PlanningProblem& problem, int threads, ValidationJob* job) {
+  std::vector<Eigen::Isometry3d> X_OG;
+  for (const auto& g : job->grasps) X_OG.push_back(g.X_OG);
+  PlanParams pp;
+  pp.threads = std::max(1, threads);
+  std::vector<GraspCandidate> scored = ScoreGraspsAtPoses(problem, X_OG, pp);
+  job->unscored_reasons.assign(job->grasps.size(), "");
+  for (size_t k = 0; k < scored.size(); ++k) {
+    GraspCandidate& s = scored[k];
+    GraspCandidate& g = job->grasps[k];
+    g.filters = s.filters;
+    g.contacts = s.contacts;
+    if (s.filters.contacts != Verdict::kPass) {
+      job->unscored_reasons[k] = "closing found no contact: " + s.filters.reason;
+      continue;
+    }
+    if (s.filters.force_closure == Verdict::kFail && s.filters.reason.rfind("force closure: origin", 0) != 0) {
+      job->unscored_reasons[k] = "metrics: " + s.filters.reason;  // the metrics could not be computed
+      continue;
+    }
+    g.quality = s.quality;
+    g.score = s.score;
+  }
+}
+
 Expected<ValidationJob> BuildJob(const Scene& scene, std::vector<GraspCandidate> grasps, const std::string& collision,
                                  const SimParams& params, const ObjectDescription* planned,
-                                 std::vector<std::string>* notes) {
+                                 std::vector<std::string>* notes, const ImportSource& source = {}) {
   ValidationJob job;
   job.params = params;
   auto problem = MakePlanningProblem(scene, LoadOptions{});
   if (!problem) return problem.error();
   job.description = DescribeObject(*problem);
+  if (source.dataset) {
+    auto imported = ImportedCandidates(*source.dataset, *problem->gripper, source.frame);
+    if (!imported) return imported.error();
+    grasps = std::move(*imported);
+    for (size_t k = 0; k < grasps.size(); ++k) job.dataset_labels.push_back(DatasetLabelJson(*source.dataset, k));
+    const ObjectDescription& o = source.dataset->object;
+    job.description.mass = o.mass;
+    job.description.density = o.density;
+    job.description.friction = o.friction;
+    MaterialParams& m = job.params.material;
+    if (o.mass && m.mass_override <= 0) m.mass_override = *o.mass;
+    if (o.friction && m.friction < 0) m.friction = *o.friction;
+    if (o.density && m.density == MaterialParams{}.density) m.density = *o.density;
+  } else if (source.imported) {
+    job.dataset_labels.assign(grasps.size(), nlohmann::json::object());
+  }
   if (planned) {
     if (auto st = CheckObjectHash(*planned, problem->mesh_hash, scene.object_path); !st) return st.error();
     job.description = *planned;
@@ -80,6 +147,7 @@ Expected<ValidationJob> BuildJob(const Scene& scene, std::vector<GraspCandidate>
   job.object.shape = std::move(*shape);
   job.object_O = problem->object_O;
   job.grasps = std::move(grasps);
+  if (source.imported) ScoreImported(*problem, source.threads, &job);
   return job;
 }
 
@@ -90,6 +158,8 @@ Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimP
   Scene scene;
   std::vector<GraspCandidate> grasps;
   bool from_planner = false;
+  ImportSource source;
+  DatasetGrasps dataset;
   auto file = ReadGraspFile(in.grasps_path);
   if (file.ok()) {
     from_planner = true;
@@ -107,14 +177,38 @@ Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimP
     grasps = file->candidates;
   } else {
     if (file.error().code == ErrorCode::kFileNotFound) return file.error();
-    auto ext = ReadExternalGrasps(in.grasps_path);
-    if (!ext) return ext.error();
-    if (in.object_path.empty())
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "grasps from another planner name no object: give --object MESH (and --gripper G)");
-    scene = SceneFromMesh(in.object_path, in.object_scale);
-    scene.gripper = in.gripper;
-    grasps = *ext;
+    source.imported = true;
+    source.frame = in.frame;
+    source.threads = in.score_threads;
+    const std::string format =
+        in.format == "graspcheck" ? "" : in.format.empty() ? DetectDatasetFormat(in.grasps_path) : in.format;
+    if (!format.empty()) {
+      auto d = ReadDatasetGrasps(in.grasps_path, format);
+      if (!d) return d.error();
+      dataset = std::move(*d);
+      if (in.max_grasps >= 0 && static_cast<int>(dataset.X_OA.size()) > in.max_grasps) dataset.X_OA.resize(in.max_grasps);
+      source.dataset = &dataset;
+      std::string mesh = in.object_path;
+      if (mesh.empty() && !dataset.object.mesh_path.empty()) {
+        const std::filesystem::path beside = std::filesystem::path(in.grasps_path).parent_path() / dataset.object.mesh_path;
+        mesh = std::filesystem::exists(beside) ? beside.string() : dataset.object.mesh_path;
+      }
+      if (mesh.empty())
+        return MakeError(ErrorCode::kInvalidArgument, in.grasps_path + " names no object mesh: give --object MESH");
+      scene = SceneFromMesh(mesh, in.object_scale * dataset.object.scale);
+      scene.gripper = in.gripper;
+      if (scene.gripper.empty() && !dataset.gripper.empty() && LoadGripper(dataset.gripper).ok()) scene.gripper = dataset.gripper;
+      if (scene.gripper.empty() && format == "acronym") scene.gripper = "franka_hand";  // ACRONYM's grasps are the Franka hand's
+    } else {
+      auto ext = ReadExternalGrasps(in.grasps_path);
+      if (!ext) return ext.error();
+      if (in.object_path.empty())
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "grasps from another planner name no object: give --object MESH (and --gripper G)");
+      scene = SceneFromMesh(in.object_path, in.object_scale);
+      scene.gripper = in.gripper;
+      grasps = *ext;
+    }
   }
   if (from_planner && !in.all_candidates) {
     std::vector<GraspCandidate> eligible;
@@ -123,7 +217,8 @@ Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimP
     grasps = std::move(eligible);
   }
   if (in.max_grasps >= 0 && static_cast<int>(grasps.size()) > in.max_grasps) grasps.resize(in.max_grasps);
-  auto job = BuildJob(scene, std::move(grasps), in.collision, params, from_planner ? &file->info.object : nullptr, notes);
+  auto job = BuildJob(scene, std::move(grasps), in.collision, params, from_planner ? &file->info.object : nullptr, notes,
+                      source);
   if (!job) return job;
   if (!from_planner) job->description.units = in.object_units;
   if (auto bytes = ReadFile(in.grasps_path)) job->grasps_hash = HashStringHex(*bytes);
@@ -133,7 +228,9 @@ Expected<ValidationJob> MakeValidationJob(const ValidationInputs& in, const SimP
 Expected<ValidationJob> MakeValidationJob(const Scene& scene, std::vector<GraspCandidate> grasps,
                                           const std::string& collision, const SimParams& params,
                                           std::vector<std::string>* notes) {
-  return BuildJob(scene, std::move(grasps), collision, params, nullptr, notes);
+  ImportSource source;
+  source.imported = true;  // poses from memory: scored by closing, like any imported grasp
+  return BuildJob(scene, std::move(grasps), collision, params, nullptr, notes, source);
 }
 
 nlohmann::json ValidationJobIdentity(const ValidationJob& job) {
@@ -318,11 +415,13 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
         std::vector<SimState> states;
         rec = RunTrial(*ctx, g, job.protocols, &states);
         RecordPrediction(g, &rec);
+        AddImportInfo(job, i, &rec);
         if (presets) rec.presets = presets->Run(g, rec);
         rec.states = std::move(states);
         ran = true;
       } catch (const std::exception& e) {
         rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
+        AddImportInfo(job, i, &rec);
         ctx.reset();  // rebuild: the world may be in any state
       }
       finished.push_back({i, std::move(rec), ran});

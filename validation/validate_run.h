@@ -34,6 +34,11 @@ struct ValidationJob {
   std::string grasps_hash;                 // FNV-1a of the grasps file's bytes (ValidationJobIdentity)
   ObjectDescription description;           // what the object is (grasps.json's object block)
   std::vector<Preset> presets;             // protocol presets run on every grasp too (sim/preset.h)
+  // Imported grasps (not from a grasps.json), parallel to `grasps` or empty: the dataset's label
+  // for each record (DatasetLabelJson; empty objects for graspcheck's own JSON/CSV import), and
+  // why its metrics are null ("" = scored by closing, ScoreGraspsAtPoses).
+  std::vector<nlohmann::json> dataset_labels;
+  std::vector<std::string> unscored_reasons;
 };
 
 struct ValidateOptions {
@@ -79,10 +84,19 @@ struct ValidationInputs {
   std::string collision = "acd";           // "acd": decomposition hulls; "hull": one convex hull
   int max_grasps = -1;                     // first N eligible grasps (-1 = all)
   bool all_candidates = false;             // also grasps that failed the planner's geometric filters
+  // Other planners' and datasets' grasps: the format ("" = from the extension and contents,
+  // docs/datasets.md; "graspcheck" = the JSON/CSV of docs/grasps_format.md), the grasp frame the
+  // poses are in ("" = the format's, grasp_frames.h), and the threads that score them by closing.
+  std::string format;
+  std::string frame;
+  int score_threads = 1;
 };
 
 // Loads the grasps, the object (as the planner did: same frame, scale, mass properties, rho),
-// the gripper, and builds the collision shape. A grasps.json's object description fills the
+// the gripper, and builds the collision shape. Imported grasps (another planner's JSON/CSV or a
+// dataset file) are scored by closing the gripper at their poses (ScoreGraspsAtPoses); a
+// dataset's object block gives the mesh (relative to the file's folder) and its scale (times
+// --scale) when no --object is given, and its material like a grasps.json's. A grasps.json's object description fills the
 // material where `params` leave it unset (mass_override <= 0, friction < 0, density at its
 // default). Errors: kFileNotFound, kUnreadableFormat, loader errors, object_mismatch (the mesh
 // loaded now, at the recorded scale, is not the one the grasps were planned on).

@@ -24,7 +24,10 @@ constexpr const char* kAbout =
     "DIR/trials.jsonl, in grasp order, as trials finish; --resume keeps finished trials.\n"
     "GRASPS is a grasps.json from `plan` (its object is loaded as planned: same mesh, same scale; a mesh\n"
     "that no longer matches is an object_mismatch error), or another planner's JSON/CSV of palm poses in\n"
-    "the object frame (docs/grasps_format.md), which then needs --object and --gripper.\n"
+    "the object frame (docs/grasps_format.md), which then needs --object and --gripper, or a dataset's grasp\n"
+    "file (ACRONYM .h5, isaac_grasp .yaml, GraspNet .npy/.npz, N x 4 x 4 poses .npy/.csv, MultiGripperGrasp\n"
+    ".json; docs/datasets.md) whose labels are kept beside the verdicts. Imported grasps are scored by\n"
+    "closing the gripper at their poses (metrics null, with the reason, where closing touches nothing).\n"
     "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).";
 
 // The protocols as the help lists them, from the registry (sim/protocol_registry.h).
@@ -69,6 +72,10 @@ int RunValidate(const std::vector<std::string>& argv) {
   p.Real("--scale", settings::kScale, &in.object_scale, "scale of --object to metres");
   p.Choice("--units", settings::kUnits, &units, "units of --object");
   p.Text("-g,--gripper", &in.gripper, "bundled gripper name or profile path", "G");
+  p.Text("--format", &in.format, "grasp file format: acronym, isaac_grasp, graspnet, poses, multigrippergrasp or "
+                                  "graspcheck (the JSON/CSV above) [default: from the extension and contents]", "FMT");
+  p.Text("--frame", &in.frame, "the frame the file's poses are in: palm, acronym or graspnet [default: the format's]",
+         "FRAME");
   p.Text("--collision", &in.collision, "object collision shape: acd (decomposition hulls) or hull", "acd|hull");
   p.Real("--time-step", settings::kTimeStep, &params.world.time_step);
   p.Int("--iterations,--solver-iterations", settings::kSolverIterations, &params.world.solver_iterations);
@@ -95,6 +102,7 @@ int RunValidate(const std::vector<std::string>& argv) {
     ~WaitOnExit() { WaitForPrewarm(); }
   } wait_on_exit;
   std::vector<std::string> notes;
+  in.score_threads = jobs;
   auto job = MakeValidationJob(in, params, &notes);
   if (!job) return Fail(job.error());  // docs/errors.md's exit code (a schema or limit error: 2)
   job->protocols = protocols;

@@ -2,6 +2,7 @@
 // it converts arrays and options to the library's structs, calls the same function the
 // matching command calls, and converts back. Long calls run with the GIL released. A library
 // Error becomes graspcheck.Error with .code (ErrorCodeName, e.g. "file_not_found") and .message.
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -28,6 +29,7 @@
 #include "render/figures.h"
 #include "render/report_figures.h"
 #include "sim/simulate.h"
+#include "validation/dataset_grasps.h"
 #include "validation/validate_run.h"
 
 namespace py = pybind11;
@@ -309,6 +311,43 @@ py::dict PyReadGrasps(const std::string& path) {
   return CandidateColumns(cs);
 }
 
+// A dataset's grasp file (docs/datasets.md), read by the reader `graspcheck validate` uses: the
+// poses in the file's frame, its labels and object, and with a gripper the palm poses
+// ImportedCandidates gives the simulator.
+py::dict PyReadDataset(const std::string& path, const std::string& format, const std::string& gripper,
+                       const std::string& frame) {
+  DatasetGrasps d;
+  std::vector<Eigen::Isometry3d> X_OG;
+  {
+    py::gil_scoped_release release;
+    d = Unwrap(ReadDatasetGrasps(path, format));
+    if (!gripper.empty()) {
+      const GripperModel model = Unwrap(LoadGripper(gripper));
+      for (const auto& c : Unwrap(ImportedCandidates(d, model, frame))) X_OG.push_back(c.X_OG);
+    }
+  }
+  py::dict out;
+  out["format"] = d.format;
+  out["frame"] = d.frame;
+  out["X_OA"] = Poses(d.X_OA);
+  if (!gripper.empty()) out["X_OG"] = Poses(X_OG);
+  const double nan = std::nan("");
+  auto column = [&](const std::vector<double>& v) {
+    std::vector<double> c(d.X_OA.size(), nan);
+    for (size_t k = 0; k < c.size() && k < v.size(); ++k) c[k] = v[k];
+    return Column(c);
+  };
+  out["width"] = column(d.width);
+  out["label_name"] = d.label_name;
+  out["label"] = column(d.label);
+  out["graded_name"] = d.graded_name;
+  out["graded"] = column(d.graded);
+  out["names"] = d.names;
+  out["gripper"] = d.gripper;
+  out["object"] = JsonToPython(ObjectDescriptionToJson(d.object));
+  return out;
+}
+
 // `graspcheck validate GRASPS --object MESH --gripper G` for poses in memory: the same job
 // (MakeValidationJob) and runner (RunValidation). Returns (records as JSON texts, notes).
 py::tuple PyValidate(const std::string& mesh, const std::string& gripper, const Doubles& poses,
@@ -436,6 +475,7 @@ PYBIND11_MODULE(_core, m) {
         py::arg("edges"), py::arg("contact_model"), py::arg("scale"), py::arg("units"), py::arg("threads"),
         py::arg("sampling"));
   m.def("read_grasps", &PyReadGrasps, py::arg("path"));
+  m.def("read_dataset", &PyReadDataset, py::arg("path"), py::arg("format"), py::arg("gripper"), py::arg("frame"));
   m.def("validate", &PyValidate, py::arg("mesh"), py::arg("gripper"), py::arg("poses"), py::arg("openings"),
         py::arg("protocols"), py::arg("jobs"), py::arg("scale"), py::arg("collision"), py::arg("sim"));
   m.def("render", &PyRender, py::arg("mesh"), py::arg("kind"), py::arg("gripper"), py::arg("pose"), py::arg("width"),

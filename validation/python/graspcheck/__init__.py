@@ -19,7 +19,7 @@ __version__ = _core.__version__
 # an argument means what the command without its flag means.
 _DEFAULTS = _core.defaults()
 __all__ = ["Error", "asset_directory", "load_mesh", "mass_properties", "quality", "plan", "read_grasps",
-           "validate", "records_from_jsonl", "render", "__version__"]
+           "read_dataset", "validate", "records_from_jsonl", "render", "__version__"]
 
 
 def load_mesh(path, scale=1.0, units=None):
@@ -70,6 +70,18 @@ def read_grasps(path):
     """Another planner's grasps (JSON or CSV, docs/grasps_format.md) or a grasps.json, read as
     `graspcheck validate` reads them: the same columns as plan()["grasps"]."""
     return _core.read_grasps(str(path))
+
+
+def read_dataset(path, format=None, gripper=None, frame=None):
+    """A dataset's grasp file (docs/datasets.md), read by the reader `graspcheck validate` uses:
+    ACRONYM .h5, isaac_grasp .yaml, GraspNet .npy/.npz (N x 17), N x 4 x 4 poses .npy/.csv,
+    MultiGripperGrasp .json (format None: from the extension and contents).
+
+    Returns {"format", "frame", "X_OA" (N, 4, 4) the dataset's gripper frame in the object frame,
+    "width" (N,) m, "label_name", "label" (N,), "graded_name", "graded" (N,) (NaN where absent),
+    "names", "gripper", "object" (mesh path, scale, mass, density, friction)}; with a gripper
+    also "X_OG" (N, 4, 4), the palm poses validate simulates (frame None: the file's)."""
+    return _core.read_dataset(str(path), format or "", gripper or "", frame or "")
 
 
 def validate(mesh, gripper, poses, protocols=None, jobs=_DEFAULTS["jobs"], scale=1.0, collision="acd", openings=None,
