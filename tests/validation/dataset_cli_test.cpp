@@ -1,0 +1,72 @@
+// `graspcheck export` and `graspcheck validate` on a dataset file: plan, export as ACRONYM HDF5
+// with the verdicts, validate the export (--jobs 2), and the labels come back beside the verdicts.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../cli_run.h"
+#include "validation/dataset_grasps.h"
+
+namespace graspcheck {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliRun;
+
+CliRun Tool(const std::string& args) { return testing::RunGraspcheck(args); }
+const std::string kBox = std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/box.obj";
+
+std::vector<nlohmann::json> Records(const fs::path& trials) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(trials);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+TEST(DatasetCli, ExportedVerdictsComeBackAsTheDatasetsLabels) {
+  const fs::path d = fs::temp_directory_path() / ("graspcheck_dataset_cli_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const std::string dir = d.string();
+  ASSERT_EQ(Tool("plan " + kBox + " --gripper parallel_jaw --candidates 40 --seed 2 --out " + dir + "/plan").code, 0);
+  CliRun v = Tool("validate " + dir + "/plan/grasps.json --grasps 4 --protocols close,gravity6 --out " + dir + "/v1");
+  ASSERT_EQ(v.code, 0) << v.out;
+  CliRun e = Tool("export " + dir + "/plan/grasps.json --trials " + dir + "/v1/trials.jsonl --format acronym --out " + dir +
+                  "/g.h5");
+  ASSERT_EQ(e.code, 0) << e.out;
+  auto data = ReadDatasetGrasps(dir + "/g.h5");
+  ASSERT_TRUE(data.ok()) << data.error().ToString();
+  const auto planned = Records(dir + "/v1/trials.jsonl");
+  ASSERT_EQ(planned.size(), 4u);
+  // The .h5 names its gripper and object: validate needs neither flag.
+  CliRun w = Tool("validate " + dir + "/g.h5 --grasps 4 --protocols close,gravity6 --jobs 2 --out " + dir + "/v2");
+  ASSERT_EQ(w.code, 0) << w.out;
+  const auto imported = Records(dir + "/v2/trials.jsonl");
+  ASSERT_EQ(imported.size(), 4u);
+  for (size_t k = 0; k < 4; ++k) {
+    const auto& label = imported[k]["dataset"];
+    EXPECT_EQ(label["format"], "acronym");
+    EXPECT_EQ(label["label_name"], "object_in_gripper");
+    if (!label["label"].is_null())  // null: the planned trial did not count (unstable)
+      EXPECT_EQ(label["label"], planned[k]["held_all"].get<bool>() ? 1.0 : 0.0) << k;
+    EXPECT_EQ(imported[k]["gripper"], "parallel_jaw");
+    EXPECT_TRUE(imported[k]["metrics"]["epsilon"].is_number());
+  }
+  CliRun n = Tool("export " + dir + "/plan/grasps.json --format npy --out " + dir + "/g.npy");
+  ASSERT_EQ(n.code, 0) << n.out;
+  EXPECT_TRUE(fs::exists(d / "g_labels.csv"));
+  EXPECT_EQ(Tool("export " + dir + "/plan/grasps.json --format xml --out " + dir + "/g.xml").code, 2);
+  EXPECT_EQ(Tool("validate " + dir + "/g.npy --format nonsense --object " + kBox + " --out " + dir + "/v3").code, 2);
+  EXPECT_EQ(Tool("validate " + dir + "/g.npy --frame nonsense --object " + kBox + " --out " + dir + "/v3").code, 2);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace graspcheck
