@@ -77,6 +77,47 @@ double CohensKappa(const std::vector<bool>& a, const std::vector<bool>& b) {
   return (po - pe) / (1 - pe);
 }
 
+nlohmann::json PairAgreement(const std::vector<bool>& a, const std::vector<bool>& b, const AgreementParams& params,
+                             uint64_t seed) {
+  const size_t n = std::min(a.size(), b.size());
+  std::mt19937_64 rng(seed);
+  std::vector<double> raw_r, kappa_r;
+  std::vector<bool> ra(n), rb(n);
+  for (int r = 0; r < params.bootstrap_samples && n > 0; ++r) {
+    for (size_t k = 0; k < n; ++k) {
+      const size_t s = UniformIndex(rng(), n);
+      ra[k] = a[s];
+      rb[k] = b[s];
+    }
+    raw_r.push_back(Raw(ra, rb));
+    kappa_r.push_back(CohensKappa(ra, rb));
+  }
+  return {{"n", n},
+          {"raw", ToJson(BootstrapInterval(Raw(a, b), raw_r, params.confidence))},
+          {"kappa", ToJson(BootstrapInterval(CohensKappa(a, b), kappa_r, params.confidence))}};
+}
+
+nlohmann::json DatasetAgreement(const std::vector<TrialRecord>& trials, const AgreementParams& params, double threshold) {
+  std::vector<bool> label, held;
+  std::string name;
+  for (const auto& t : trials) {
+    if (!TrialCounts(t) || !t.dataset.is_object() || !t.dataset.contains("label") || !t.dataset["label"].is_number()) continue;
+    if (name.empty() && t.dataset.contains("label_name") && t.dataset["label_name"].is_string())
+      name = t.dataset["label_name"].get<std::string>();
+    label.push_back(t.dataset["label"].get<double>() >= threshold);
+    held.push_back(t.held_all);
+  }
+  if (label.empty()) return nlohmann::json::object();
+  int c[2][2] = {{0, 0}, {0, 0}};  // [label][held]
+  for (size_t k = 0; k < label.size(); ++k) ++c[label[k]][held[k]];
+  nlohmann::json out = PairAgreement(label, held, params, params.seed + 104729ull);
+  out["label_name"] = name;
+  out["threshold"] = threshold;
+  out["confusion"] = {{"label_success_held", c[1][1]}, {"label_success_failed", c[1][0]},
+                      {"label_failure_held", c[0][1]}, {"label_failure_failed", c[0][0]}};
+  return out;
+}
+
 nlohmann::json PresetAgreement(const std::vector<TrialRecord>& trials, const AgreementParams& params) {
   const std::vector<std::string> metric_names = MetricNames(trials);
   std::vector<PresetVerdicts> all;
@@ -137,29 +178,15 @@ nlohmann::json PresetAgreement(const std::vector<TrialRecord>& trials, const Agr
         a.push_back(ia->second);
         b.push_back(ib->second);
       }
-      const size_t n = a.size();
       // Symmetric and seeded by the unordered pair, so M[i][j] = M[j][i] bit for bit.
       const size_t lo = std::min(i, j), hi = std::max(i, j);
-      std::mt19937_64 rng(params.seed + 7919ull * (lo * P + hi + 1));
-      std::vector<double> raw_r, kappa_r;
-      std::vector<bool> ra(n), rb(n);
-      for (int r = 0; r < params.bootstrap_samples && n > 0; ++r) {
-        for (size_t k = 0; k < n; ++k) {
-          const size_t s = UniformIndex(rng(), n);
-          ra[k] = a[s];
-          rb[k] = b[s];
-        }
-        raw_r.push_back(Raw(ra, rb));
-        kappa_r.push_back(CohensKappa(ra, rb));
-      }
+      nlohmann::json cell = PairAgreement(a, b, params, params.seed + 7919ull * (lo * P + hi + 1));
       const double kappa = CohensKappa(a, b);
       if (i < j && std::isfinite(kappa)) {
         kappa_min = std::isfinite(kappa_min) ? std::min(kappa_min, kappa) : kappa;
         kappa_max = std::isfinite(kappa_max) ? std::max(kappa_max, kappa) : kappa;
       }
-      row.push_back({{"n", n},
-                     {"raw", ToJson(BootstrapInterval(Raw(a, b), raw_r, params.confidence))},
-                     {"kappa", ToJson(BootstrapInterval(kappa, kappa_r, params.confidence))}});
+      row.push_back(cell);
     }
     matrix.push_back(row);
   }

@@ -29,6 +29,18 @@ PresetVerdicts VerdictsOf(const TrialRecord& t, const std::vector<std::string>& 
 // undefined (no items, or p_e = 1: both raters constant and equal).
 double CohensKappa(const std::vector<bool>& a, const std::vector<bool>& b);
 
+// Raw agreement and Cohen's kappa of two labelings with their bootstrap intervals (params'
+// samples and confidence, resampled from `seed`): {"n", "raw", "kappa"}.
+nlohmann::json PairAgreement(const std::vector<bool>& a, const std::vector<bool>& b, const AgreementParams& params,
+                             uint64_t seed);
+
+// Imported grasps' dataset labels (TrialRecord::dataset, label >= threshold = the dataset's
+// success) against graspcheck's held-in-every-protocol, on the trials that count:
+// PairAgreement plus "label_name", "threshold" and "confusion" {label_success_held,
+// label_success_failed, label_failure_held, label_failure_failed}; {} without labels.
+nlohmann::json DatasetAgreement(const std::vector<TrialRecord>& trials, const AgreementParams& params,
+                                double threshold = 0.5);
+
 // The whole analysis; an empty object when no trial carries preset verdicts. Keys: "presets"
 // (names, sorted), "prevalence" {name: {n, held, share, per_object, per_gripper}},
 // "agreement" [[{n, raw, kappa}]] (row/column order of "presets"), "kappa_range",

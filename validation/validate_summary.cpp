@@ -41,6 +41,8 @@ nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJ
           {"notes", notes}};
   // Protocol presets: their agreement on these grasps (only when presets ran).
   if (auto presets = PresetAgreement(sum.records, AgreementParams{}); !presets.empty()) j["presets"] = presets;
+  // Imported grasps: the dataset's own labels against graspcheck's verdicts (docs/datasets.md).
+  if (auto d = DatasetAgreement(sum.records, AgreementParams{}); !d.empty()) j["dataset_agreement"] = d;
   return j;
 }
 

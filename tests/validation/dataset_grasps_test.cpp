@@ -19,6 +19,7 @@
 #include "validation/dataset_grasps.h"
 #include "validation/grasp_frames.h"
 #include "validation/npy_io.h"
+#include "validation/preset_agreement.h"
 #include "validation/trial_verdict.h"
 #include "validation/validate_run.h"
 
@@ -436,6 +437,52 @@ TEST(ImportedGrasps, NoContactGivesNullMetricsWithAReasonAndTheLabelIsKept) {
   EXPECT_EQ(near["dataset"]["label"], 1.0);
   double eps;
   EXPECT_FALSE(TrialMetric(sum->records[1], "epsilon", &eps)) << "a null metric must not read as 0";
+}
+
+}  // namespace
+}  // namespace graspcheck
+
+namespace graspcheck {
+namespace {
+
+// Records with dataset labels against verdicts: the confusion matrix and Cohen's kappa by hand.
+TEST(DatasetAgreement, ConfusionMatrixAndKappaOfLabelsAgainstVerdicts) {
+  // label success/held: 3 both, 1 label-only, 2 held-only, 4 neither: n = 10,
+  // p_o = 0.7, p_label = 0.4, p_held = 0.5, p_e = 0.5, kappa = 0.4.
+  std::vector<TrialRecord> trials;
+  auto add = [&](double label, bool held, int count) {
+    for (int i = 0; i < count; ++i) {
+      TrialRecord t;
+      t.grasp_id = static_cast<int>(trials.size());
+      ProtocolResult close;
+      close.protocol = "close";
+      close.outcome = held ? Outcome::kHeld : Outcome::kSlipped;
+      t.protocols.push_back(close);
+      t.held_all = held;
+      t.dataset = {{"format", "acronym"}, {"label_name", "object_in_gripper"}, {"label", label}};
+      trials.push_back(t);
+    }
+  };
+  add(1, true, 3);
+  add(1, false, 1);
+  add(0, true, 2);
+  add(0.2, false, 4);
+  TrialRecord unlabelled;  // no label: not counted
+  unlabelled.protocols.push_back(trials[0].protocols[0]);
+  trials.push_back(unlabelled);
+  const nlohmann::json a = DatasetAgreement(trials, AgreementParams{});
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a["n"], 10);
+  EXPECT_EQ(a["label_name"], "object_in_gripper");
+  EXPECT_EQ(a["confusion"]["label_success_held"], 3);
+  EXPECT_EQ(a["confusion"]["label_success_failed"], 1);
+  EXPECT_EQ(a["confusion"]["label_failure_held"], 2);
+  EXPECT_EQ(a["confusion"]["label_failure_failed"], 4);
+  EXPECT_NEAR(a["raw"]["value"].get<double>(), 0.7, 1e-15);
+  EXPECT_NEAR(a["kappa"]["value"].get<double>(), 0.4, 1e-15);
+  EXPECT_LE(a["kappa"]["ci95"][0].get<double>(), 0.4);
+  EXPECT_GE(a["kappa"]["ci95"][1].get<double>(), 0.4);
+  EXPECT_TRUE(DatasetAgreement({unlabelled}, AgreementParams{}).empty());
 }
 
 }  // namespace

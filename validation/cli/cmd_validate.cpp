@@ -171,6 +171,14 @@ int RunValidate(const std::vector<std::string>& argv) {
     }
     std::printf("  preset %-18s held %d of %d judged\n", pr.name.c_str(), held, judged);
   }
+  if (summary.contains("dataset_agreement")) {
+    const auto& a = summary["dataset_agreement"];
+    const auto& c = a["confusion"];
+    std::printf("  dataset label %s >= %g vs held: success held %d, failed %d; failure held %d, failed %d; kappa %s\n",
+                a.value("label_name", "").c_str(), a["threshold"].get<double>(), c["label_success_held"].get<int>(),
+                c["label_success_failed"].get<int>(), c["label_failure_held"].get<int>(),
+                c["label_failure_failed"].get<int>(), a["kappa"]["value"].dump().c_str());
+  }
   std::printf("  wrote %s\n", opt.trials_path.c_str());
   return kExitOk;
 }
