@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/dataset_grasps.h"
 
 #include <algorithm>
@@ -107,8 +108,8 @@ std::string DetectDatasetFormat(const std::string& path) {
   if (ext == ".json") {
     auto text = ReadFile(path);
     if (!text) return "";
-    const auto j = nlohmann::json::parse(*text, nullptr, false);
-    return j.is_object() && j.contains("pose") ? "multigrippergrasp" : "";
+    const auto j = ParseJsonText(*text, path);
+    return j && j->is_object() && j->contains("pose") ? "multigrippergrasp" : "";
   }
   if (ext == ".csv") return FirstCsvLine(path).find("m00") != std::string::npos ? "poses" : "";
   return "";

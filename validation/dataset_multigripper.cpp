@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/json_util.h"
 #include "planner/file_io.h"
 #include "validation/dataset_grasps.h"
 #include "validation/dataset_internal.h"
@@ -19,8 +20,9 @@ using dataset_internal::Bad;
 Expected<DatasetGrasps> ReadMultiGripperGrasps(const std::string& path) {
   auto text = ReadFile(path);
   if (!text) return text.error();
-  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return Bad(path + ": not valid JSON");
+  auto parsed = ParseJsonText(*text, path);
+  if (!parsed) return parsed.error();
+  const nlohmann::json& j = *parsed;
   if (!j.is_object() || !j.contains("pose") || !j["pose"].is_array())
     return Bad(path + ": a MultiGripperGrasp file is an object with a \"pose\" list");
   DatasetGrasps d;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "planner/json_util.h"
 #include "planner/collision_shape.h"
 #include "planner/file_io.h"
 #include "planner/grasp_io.h"
@@ -179,9 +180,11 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
   const std::string path = (fs::path(out_dir) / unit_dir / kPlannedFile).string();
   auto text = ReadFile(path);
   if (!text) return text.error();
-  const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
   auto stale = [&](const std::string& why) { return MakeError(ErrorCode::kFileNotFound, path + ": " + why); };
-  if (j.is_discarded() || j.value("format", 0) != kPlannedFormat) return stale("not a stored plan");
+  auto parsed = ParseJsonText(*text, path);
+  if (!parsed) return stale(parsed.error().message);
+  const nlohmann::json& j = *parsed;
+  if (!j.is_object() || j.value("format", 0) != kPlannedFormat) return stale("not a stored plan");
   auto problem = LoadUnitProblem(unit);
   if (!problem) return problem.error();
   if (j.value("mesh_hash", "") != problem->mesh_hash) return stale("the mesh changed since it was planned");

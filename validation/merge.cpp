@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/merge.h"
 
 #include <algorithm>
@@ -52,8 +53,10 @@ Expected<RunResults> MergeResultFolders(const std::vector<std::string>& shard_di
       return MakeError(ErrorCode::kInvalidArgument, "the merge output " + out_dir + " is also an input");
     auto text = ReadFile((fs::path(dir) / "run.json").string());
     if (!text) return MakeError(ErrorCode::kFileNotFound, dir + " is not a results folder (no run.json)");
-    const nlohmann::json m = nlohmann::json::parse(*text, nullptr, false);
-    if (m.is_discarded()) return MakeError(ErrorCode::kUnreadableFormat, dir + "/run.json: not valid JSON");
+    auto parsed = ParseJsonText(*text, dir + "/run.json");
+    if (!parsed) return parsed.error();
+    const nlohmann::json& m = *parsed;
+    if (!m.is_object()) return MakeError(ErrorCode::kUnreadableFormat, dir + "/run.json: not a run manifest");
     const std::string hash = m.value("suite_hash", "");
     if (suite_hash.empty()) {
       suite_hash = hash;

@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/plan_job.h"
 
 #include <filesystem>
@@ -17,7 +18,9 @@ Expected<PlanningBlock> ReadPlanningBlock(const std::string& input_path) {
   if (!IsSceneFile(input_path)) return block;
   auto text = ReadFile(input_path);
   if (!text) return block;  // the scene loader reports it
-  const auto doc = nlohmann::json::parse(*text, nullptr, false);
+  auto parsed = ParseJsonText(*text, input_path, ErrorCode::kInvalidScene);
+  if (!parsed) return block;  // the scene loader reports it
+  const nlohmann::json& doc = *parsed;
   if (!doc.is_object() || !doc.contains("planning")) return block;
   const auto& p = doc["planning"];
   if (!p.is_object()) return MakeError(ErrorCode::kInvalidScene, "planning must be an object");

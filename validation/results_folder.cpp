@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/results_folder.h"
 
 #include <fcntl.h>
@@ -30,14 +31,6 @@ const std::vector<std::string>& FixedRunFiles() {
   static const std::vector<std::string> kFiles = {"run.json", "trials.jsonl", "timing.json", "summary.json",
                                                   "trials.csv", "junit.xml",    "report.html"};
   return kFiles;
-}
-
-Expected<nlohmann::json> ReadJsonFile(const std::string& path) {
-  auto text = ReadFile(path);
-  if (!text) return text.error();
-  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-  if (j.is_discarded()) return MakeError(ErrorCode::kUnreadableFormat, path + ": not valid JSON");
-  return j;
 }
 
 // A manifest entry stays inside the folder: relative, no "..".
@@ -93,8 +86,10 @@ Status ReadRunJson(const std::string& dir, RunResults* r) {
   const std::string manifest_path = (fs::path(dir) / "run.json").string();
   auto text = ReadFile(manifest_path);
   if (!text) return MakeError(ErrorCode::kFileNotFound, dir + " is not a results folder (no run.json)");
-  nlohmann::json m = nlohmann::json::parse(*text, nullptr, false);
-  if (m.is_discarded() || !m.is_object() || !m.contains("suite"))
+  auto parsed = ParseJsonText(*text, manifest_path);
+  if (!parsed) return parsed.error();
+  nlohmann::json m = std::move(*parsed);
+  if (!m.is_object() || !m.contains("suite"))
     return MakeError(ErrorCode::kUnreadableFormat, manifest_path + ": not a run manifest");
   // Recorded paths resolve against this clone's assets and the suite file's folder.
   const std::string asset_dir = AssetDirectory();

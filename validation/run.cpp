@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/run.h"
 
 #include <algorithm>
@@ -347,9 +348,8 @@ void SuiteRun::RunPlan(size_t i) {
   std::optional<UnitResult> figs;
   if (options_.resume && p->info.ok && pipeline_.figures)
     if (auto text = ReadFile(FiguresJson(u))) {
-      nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
-      if (auto f = j.is_discarded() ? Expected<UnitResult>(MakeError(ErrorCode::kUnreadableFormat, "")) : UnitResultFromJson(j))
-        figs = std::move(*f);
+      auto j = ParseJsonText(*text, FiguresJson(u));
+      if (auto f = j ? UnitResultFromJson(*j) : Expected<UnitResult>(j.error())) figs = std::move(*f);
     }
   std::lock_guard<std::mutex> lock(mutex_);
   Record(claimed);
@@ -583,8 +583,10 @@ Expected<Prior> PrepareFolder(const Suite& suite, const RunOptions& options, Run
   if (options.resume) {
     auto text = ReadFile(run_json.string());
     if (!text) return MakeError(ErrorCode::kFileNotFound, "--resume: " + out + " holds no run.json to resume");
-    nlohmann::json old = nlohmann::json::parse(*text, nullptr, false);
-    if (old.is_discarded() || !old.is_object() || old.value("suite_hash", nlohmann::json()) != manifest["suite_hash"] ||
+    auto parsed = ParseJsonText(*text, run_json.string());
+    if (!parsed) return parsed.error();
+    const nlohmann::json& old = *parsed;
+    if (!old.is_object() || old.value("suite_hash", nlohmann::json()) != manifest["suite_hash"] ||
         old.value("shard", nlohmann::json()) != manifest["shard"])
       return MakeError(ErrorCode::kInvalidArgument, "--resume: " + out + " belongs to another job (another suite or shard)");
     const std::string trials_path = (fs::path(out) / "trials.jsonl").string();

@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/trials_jsonl.h"
 
 #include <fcntl.h>
@@ -36,13 +37,15 @@ Expected<TrialsJournal> ReadTrialsJournal(const std::string& path) {
       if (terminated) journal.valid_bytes = pos;
       continue;
     }
-    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-    if (!terminated || (last && j.is_discarded())) {
+    auto parsed = ParseJsonText(line, where);
+    if (!terminated || (last && !parsed && parsed.error().code == ErrorCode::kUnreadableFormat)) {
       journal.torn_tail = true;
       journal.warnings.push_back(where + ": torn last line (an interrupted write) ignored; its trial runs again on --resume");
       break;
     }
-    if (j.is_discarded() || !j.is_object())
+    if (!parsed && parsed.error().code != ErrorCode::kUnreadableFormat) return parsed.error();
+    const nlohmann::json j = parsed ? std::move(*parsed) : nlohmann::json();
+    if (!j.is_object())
       return MakeError(ErrorCode::kUnreadableFormat,
                        where + ": not a JSON trial record (only the last line of a journal may be torn)");
     try {

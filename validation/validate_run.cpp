@@ -1,3 +1,4 @@
+#include "planner/json_util.h"
 #include "validation/validate_run.h"
 
 #include <algorithm>
@@ -261,7 +262,9 @@ Status ReadResumedTrials(const ValidationJob& job, const std::string& trials_pat
   const std::string job_path = (dir / "job.json").string();
   const std::string refused = "--resume: " + dir.string() + " belongs to another job";
   if (auto text = ReadFile(job_path)) {
-    const nlohmann::json old = nlohmann::json::parse(*text, nullptr, false);
+    auto parsed = ParseJsonText(*text, job_path);
+    if (!parsed && parsed.error().code == ErrorCode::kLimitExceeded) return parsed.error();
+    const nlohmann::json old = parsed ? std::move(*parsed) : nlohmann::json();  // unreadable: another job
     if (old != identity) {
       std::string what;
       for (const char* k : {"object", "gripper", "grasps_hash", "protocols", "sim_params", "object_volume", "object_triangles"})

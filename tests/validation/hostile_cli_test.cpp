@@ -133,6 +133,36 @@ TEST_F(HostileCli, DeepJsonIsALimitAtEveryCommand) {
          {"limit_exceeded", "deep_preset.json", "nested deeper than"});
 }
 
+// The results files graspcheck reads back (run.json, units/KEY.json, timing.json, trials.jsonl)
+// pass through the same bounded parser: a copy of results/baseline with one of them nested
+// 200,000 deep is a limit error naming that file, as baseline or as current of `regress`.
+TEST_F(HostileCli, DeepJsonInAResultsFolderIsALimit) {
+  const std::string deep = std::string(200000, '[') + std::string(200000, ']');
+  const fs::path baseline = fs::path(GRASPCHECK_SOURCE_DIR) / "results" / "baseline";
+  const std::string unit = "box__parallel_jaw.json";
+  ASSERT_TRUE(fs::exists(baseline / "units" / unit));
+  struct Case {
+    std::string file, contents;
+  };
+  const std::string first_trial = ReadFile((baseline / "trials.jsonl").string()).value();
+  const std::vector<Case> cases = {
+      {"run.json", "{\"suite\": " + deep + "}"},
+      {"units/" + unit, "{\"key\": " + deep + "}"},
+      {"timing.json", "{\"units\": " + deep + "}"},
+      // a deep record that is not the last line: not a torn tail, a limit
+      {"trials.jsonl", "{\"object\": " + deep + "}\n" + first_trial},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const fs::path copy = dir_ / ("r_" + fs::path(c.file).filename().string());
+    fs::copy(baseline, copy, fs::copy_options::recursive);
+    File(fs::relative(copy / c.file, dir_).string(), c.contents);
+    const std::string out = " --out " + Path("regress_out");
+    Expect("regress " + baseline.string() + " " + copy.string() + out, 2, {"limit_exceeded", c.file, "nested deeper than"});
+    Expect("regress " + copy.string() + " " + baseline.string() + out, 2, {"limit_exceeded", c.file, "nested deeper than"});
+  }
+}
+
 // `n` contacts on a sphere (a Fibonacci lattice), each its own finger, as a contacts file.
 std::string SphereContactsJson(int n) {
   nlohmann::json cs = nlohmann::json::array();

@@ -73,7 +73,7 @@ int RunEvaluate(const DecomposeArgs& args) {
     for (auto& c : ConnectedComponents(part->mesh)) hulls.push_back(std::move(c));
   }
   auto score = EvaluateDecomposition(object->mesh, hulls, args.eval);
-  if (!score) return Fail(kExitInputError, score.error().ToString());
+  if (!score) return Fail(score.error());
   (void)t0;
   if (args.json) {
     std::printf("%s\n", ScoreJson(*score).dump(2).c_str());

@@ -24,12 +24,8 @@ int RunExport(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (out.empty()) return Fail(kExitUsage, "missing_argument: export needs --out FILE");
   auto e = MakeGraspExport(grasps, trials, all);
-  if (!e) return Fail(kExitInputError, e.error().ToString());
-  if (auto st = WriteGraspExport(*e, format, out); !st) {
-    const ErrorCode c = st.error().code;
-    return Fail(c == ErrorCode::kInvalidArgument ? kExitUsage : c == ErrorCode::kIoError ? kExitIoError : kExitInputError,
-                st.error().ToString());
-  }
+  if (!e) return Fail(e.error());
+  if (auto st = WriteGraspExport(*e, format, out); !st) return Fail(st.error());
   std::printf("export: %zu grasps -> %s\n", e->X_OG.size(), out.c_str());
   return kExitOk;
 }

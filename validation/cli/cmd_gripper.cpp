@@ -47,7 +47,7 @@ int RunGripperInit(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   const std::string dir = out.empty() ? "." : std::filesystem::path(out).parent_path().string();
   auto guess = GuessGripperProfile(urdf, dir.empty() ? "." : dir, name);
-  if (!guess) return Fail(kExitInputError, guess.error().ToString());
+  if (!guess) return Fail(guess.error());
   if (out.empty()) out = guess->profile["name"].get<std::string>() + ".profile.json";
   for (const auto& n : guess->notes) std::printf("  %s\n", n.c_str());
   std::error_code ec;

@@ -40,7 +40,7 @@ int RunInspect(const std::vector<std::string>& argv) {
   const MeshReport& report = loaded->report;
   std::vector<std::string> warnings = report.warnings;
   const auto mass = ComputeMassPropertiesRobust(mesh, &warnings);
-  if (!mass.ok()) return Fail(kExitInputError, path + ": " + mass.error().ToString());
+  if (!mass.ok()) return Fail(mass.error(), path);
   const MassProperties& mp = mass->mass;
   const Aabb box = ComputeAabb(mesh);
 

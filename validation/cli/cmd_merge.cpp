@@ -22,11 +22,7 @@ int RunMerge(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (out.empty()) return Fail(kExitUsage, "missing_argument: merge needs --out DIR");
   auto r = MergeResultFolders(shards, out, options);
-  if (!r) {
-    const ErrorCode c = r.error().code;
-    return Fail(c == ErrorCode::kIoError ? kExitIoError : c == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
-                r.error().ToString());
-  }
+  if (!r) return Fail(r.error());
   std::printf("merge: %zu shard(s), %zu units, %zu trials -> %s\n", shards.size(), r->units.size(), r->trials.size(),
               out.c_str());
   return kExitOk;

@@ -100,7 +100,7 @@ int RunPlanCommand(const std::vector<std::string>& argv) {
     r.scale *= *UnitScale(units);
   }
   auto block = ReadPlanningBlock(r.input);
-  if (!block) return Fail(kExitInputError, block.error().ToString());
+  if (!block) return Fail(block.error());
   if (auto st = ApplyPlanningBlock(*block, &r); !st) return Fail(kExitUsage, "bad_value: " + st.error().message);
   if (compare_orders) return PrintCompareOrders(r, seeds);
 

@@ -43,11 +43,11 @@ int RunQuality(const std::vector<std::string>& argv) {
   auto j = ParseJsonText(*text, path);
   if (!j) return Fail(j.error());
   Expected<QualityInput> in = QualityInputFromJson(*j);
-  if (!in) return Fail(kExitInputError, path + ": " + in.error().ToString());
+  if (!in) return Fail(in.error(), path);
   in->params.use_reference_epsilon = reference;
   in->params.compute_volume = !no_volume;
   Expected<GraspQuality> q = EvaluateGraspQuality(in->contacts, in->params);
-  if (!q) return Fail(q.error().code == ErrorCode::kLimitExceeded ? kExitUsage : kExitInputError, path + ": " + q.error().ToString());
+  if (!q) return Fail(q.error(), path);
   if (in->params.compute_epsilon_inf && !q->epsilon_inf_computed)
     std::fprintf(stderr, "graspcheck: note: epsilon_inf not computed: more than %d fingers (docs/errors.md)\n",
                  kMaxEpsilonInfGroups);

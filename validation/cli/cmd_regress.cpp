@@ -33,9 +33,9 @@ int RunRegress(const std::vector<std::string>& argv) {
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (out.empty()) out = cdir;
   auto base = LoadResultsFolder(bdir);
-  if (!base) return Fail(kExitInputError, "baseline: " + base.error().ToString());
+  if (!base) return Fail(base.error(), "baseline");
   auto cur = LoadResultsFolder(cdir);
-  if (!cur) return Fail(kExitInputError, "current: " + cur.error().ToString());
+  if (!cur) return Fail(cur.error(), "current");
   const RegressReport rep = CompareRuns(*base, *cur, tol);
   if (auto s = MakeDirectories(out); !s) return Fail(kExitIoError, s.error().ToString());
   const std::string md = RegressMarkdown(rep, bdir, cdir);

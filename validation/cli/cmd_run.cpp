@@ -55,7 +55,7 @@ int RunRun(const std::vector<std::string>& argv) {
 
   if (p.Given("--report-only")) {
     auto r = ReportFolder(report_only);
-    if (!r) return Fail(r.error().code == ErrorCode::kIoError ? kExitIoError : kExitInputError, r.error().ToString());
+    if (!r) return Fail(r.error());
     for (const auto& w : r->warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
     std::printf("run: rewrote the report of %s (%zu trials)\n", report_only.c_str(), r->trials.size());
     return kExitOk;
@@ -82,7 +82,7 @@ int RunRun(const std::vector<std::string>& argv) {
     if (p.Given("--out") && out != options.out_dir)
       return Fail(kExitUsage, "bad_flag_combination: --resume DIR writes into DIR; do not also give --out");
     auto loaded = LoadResultsFolder(options.out_dir);
-    if (!loaded) return Fail(kExitInputError, "--resume: " + loaded.error().ToString());
+    if (!loaded) return Fail(loaded.error(), "--resume");
     suite = loaded->suite;
     if (!p.Given("--shard")) options.shard = loaded->shard;
   } else {
@@ -136,11 +136,7 @@ int RunRun(const std::vector<std::string>& argv) {
                options.shard.count, options.jobs, options.out_dir.c_str());
   auto r = RunSuite(suite, *pipeline, options);
   if (mode == "bar") std::fprintf(stderr, "\n");
-  if (!r) {
-    const ErrorCode c = r.error().code;
-    return Fail(c == ErrorCode::kIoError ? kExitIoError : c == ErrorCode::kInvalidArgument ? kExitUsage : kExitInputError,
-                r.error().ToString());
-  }
+  if (!r) return Fail(r.error());
   int failed = 0;
   for (const auto& u : r->units)
     if (!u.ok) {

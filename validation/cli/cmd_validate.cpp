@@ -145,7 +145,7 @@ int RunValidate(const std::vector<std::string>& argv) {
     if (done % 10 == 0 || done == total) std::fprintf(stderr, "validate: %d/%d trials\n", done, total);
   };
   auto sum = RunValidation(*job, opt);
-  if (!sum) return Fail(sum.error().code == ErrorCode::kInvalidArgument ? kExitUsage : kExitIoError, sum.error().ToString());
+  if (!sum) return Fail(sum.error());
 
   const OutcomeCounts counts = CountOutcomes(sum->records);
   const nlohmann::json summary = ValidateSummaryJson(in, *job, *sum, counts, jobs, notes);
