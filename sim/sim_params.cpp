@@ -1,6 +1,7 @@
 #include "sim/sim_params.h"
 
 #include <cmath>
+#include <iterator>
 
 #include "planner/json_util.h"
 #include "planner/settings.h"
@@ -73,7 +74,8 @@ nlohmann::json CloseParams::ToJson() const {
 
 nlohmann::json Gravity6Params::ToJson() const {
   return {{"gravity", gravity}, {"hold_time", hold_time}, {"min_time", min_time},
-          {"directions", {"+x", "-x", "+y", "-y", "+z", "-z"}}, {"frame", "world"}};
+          {"directions", std::vector<std::string>(std::begin(kGravity6Directions), std::end(kGravity6Directions))},
+          {"frame", "world"}};
 }
 
 nlohmann::json ShakeParams::ToJson() const {

@@ -119,6 +119,10 @@ struct CloseParams {
   nlohmann::json ToJson() const;
 };
 
+// gravity6's directions (world frame), in the order it runs them: the names of its sub_outcomes
+// ("+x:held") and of trials.csv's per-direction columns.
+inline constexpr const char* kGravity6Directions[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+
 struct Gravity6Params {
   double gravity = 9.81;              // m/s^2
   double hold_time = 0.5;             // s per direction (early stop when certain)

@@ -611,7 +611,7 @@ PhaseOptions VerdictOptions(const SimContext& ctx, double duration, bool early, 
 ProtocolResult RunGravity6(const SimContext& ctx, const Settled& s, std::vector<SimState>* states) {
   const Gravity6Params& gp = ctx.params.gravity6;
   ProtocolResult r = BeginDisturbance(ctx, "gravity6", gp.ToJson());
-  const char* names[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  const auto& names = kGravity6Directions;
   std::unique_ptr<SimState> shown;
   for (int d = 0; d < 6; ++d) {
     Eigen::Vector3d g = Eigen::Vector3d::Zero();

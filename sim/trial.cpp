@@ -98,6 +98,7 @@ nlohmann::json ToJson(const TrialRecord& r) {
   j["grasp_id"] = r.grasp_id;
   j["component"] = r.component;
   j["predicted_force_closure"] = r.predicted_force_closure;
+  if (r.X_OG) j["X_OG"] = *r.X_OG;
   j["epsilon"] = r.epsilon;
   j["metrics"] = r.metrics.is_null() ? nlohmann::json::object() : r.metrics;
   j["protocols"] = nlohmann::json::array();
@@ -146,6 +147,15 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   r.grasp_id = j.value("grasp_id", 0);
   r.component = j.value("component", -1);
   r.predicted_force_closure = j.value("predicted_force_closure", false);
+  if (j.contains("X_OG") && j.at("X_OG").is_array() && j.at("X_OG").size() == 7) {
+    std::array<double, 7> x{};
+    bool numbers = true;
+    for (size_t i = 0; i < 7; ++i) {
+      numbers = numbers && j.at("X_OG")[i].is_number();
+      if (numbers) x[i] = j.at("X_OG")[i].get<double>();
+    }
+    if (numbers) r.X_OG = x;
+  }
   r.epsilon = j.value("epsilon", 0.0);
   r.metrics = j.value("metrics", nlohmann::json::object());
   if (j.contains("protocols"))

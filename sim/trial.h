@@ -2,6 +2,8 @@
 // one JSON line per trial (trials.jsonl) by validation, schema in docs/trials.md.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,10 @@ struct TrialRecord {
   int component = -1;
   // The planner's prediction, written by validation (RecordPrediction), never by the simulator.
   bool predicted_force_closure = false;
+  // The planned palm pose G in the object frame O: [x, y, z (m), qw, qx, qy, qz], the first
+  // nonzero of qw..qz positive (the plan's X_OG; for an imported grasp the dataset's pose in the
+  // palm frame). Absent in records written before it was recorded.
+  std::optional<std::array<double, 7>> X_OG;
   double epsilon = 0;                // analytic, the plan's
   nlohmann::json metrics;            // {"name": value}: the plan's metrics
   std::vector<ProtocolResult> protocols;

@@ -1,7 +1,6 @@
 #include "validation/results_writers.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -15,34 +14,13 @@
 #include "validation/report_html.h"
 #include "validation/report_plots.h"
 #include "validation/trial_verdict.h"
+#include "validation/trials_csv.h"
 #include "validation/trials_jsonl.h"
 
 namespace graspcheck {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Shortest text that reads back to the same double (17 significant digits at most).
-std::string FormatDouble(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Inf" : "-Inf";
-  char buf[40];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
-std::string CsvField(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string XmlEscape(const std::string& s) {
   std::string out;
@@ -73,37 +51,6 @@ bool ProtocolCounts(const TrialRecord& t, const ProtocolResult& p) {
 }
 
 }  // namespace
-
-std::string TrialsCsv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& metric_names) {
-  std::ostringstream out;
-  out << "object,gripper,grasp_id,component,protocol,outcome,held_all,counts,predicted_force_closure";
-  for (const auto& m : metric_names) out << "," << m;
-  out << ",empirical_epsilon,max_translation_m,max_rotation_rad,time_to_slip_s,sim_time_s,steps,"
-         "min_breaking_wrench,final_contacts,sub_outcomes,detail,error\n";
-  for (const auto& t : trials) {
-    std::vector<ProtocolResult> rows = t.protocols;
-    if (rows.empty()) rows.push_back(ProtocolResult{});
-    for (const auto& p : rows) {
-      out << CsvField(t.object) << "," << CsvField(t.gripper) << "," << t.grasp_id << "," << t.component << ","
-          << CsvField(p.protocol) << "," << (t.protocols.empty() ? "" : OutcomeName(p.outcome)) << ","
-          << (t.held_all ? 1 : 0) << "," << (TrialCounts(t) ? 1 : 0) << "," << (t.predicted_force_closure ? 1 : 0);
-      for (const auto& m : metric_names) {
-        double v;
-        out << "," << (TrialMetric(t, m, &v) ? FormatDouble(v) : "");
-      }
-      double min_break = -1;
-      for (double b : p.breaking_wrench)
-        if (b >= 0 && (min_break < 0 || b < min_break)) min_break = b;
-      out << "," << (t.empirical_epsilon >= 0 ? FormatDouble(t.empirical_epsilon) : "") << ","
-          << FormatDouble(p.max_translation) << "," << FormatDouble(p.max_rotation) << ","
-          << FormatDouble(p.time_to_slip) << "," << FormatDouble(p.sim_time) << "," << p.steps << ","
-          << (min_break >= 0 ? FormatDouble(min_break) : "") << ","
-          << (p.contact_count.empty() ? "" : std::to_string(p.contact_count.back())) << ","
-          << CsvField(Join(p.sub_outcomes, ";")) << "," << CsvField(p.detail) << "," << CsvField(t.error) << "\n";
-    }
-  }
-  return out.str();
-}
 
 std::string JunitXml(const RunResults& r) {
   struct Case {

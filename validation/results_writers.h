@@ -1,5 +1,6 @@
-// The outputs a finished run writes from its results: trials.csv, junit.xml, summary.json and
-// report.html (validation/report_html.h), and the folder's final write of all of them.
+// The outputs a finished run writes from its results: junit.xml, summary.json, trials.csv
+// (validation/trials_csv.h) and report.html (validation/report_html.h), and the folder's final write
+// of all of them.
 #pragma once
 
 #include <string>
@@ -12,11 +13,6 @@
 #include "validation/statistics.h"
 
 namespace graspcheck {
-
-// Everything but timing-free outputs: the CSV, one row per trial per protocol (a trial that
-// could not run gets one row with an empty protocol). No wall times, so two runs of the same
-// suite give the same bytes.
-std::string TrialsCsv(const std::vector<TrialRecord>& trials, const std::vector<std::string>& metric_names);
 
 // JUnit XML: one test case per object x gripper x protocol; a failed unit is an <error>, an
 // unstable or crashed trial a <failure>.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include <Eigen/Geometry>
+
 #include "planner/metrics.h"
 
 namespace graspcheck {
@@ -44,6 +46,19 @@ bool TrialCounts(const TrialRecord& t) {
 }
 
 void RecordPrediction(const GraspCandidate& grasp, TrialRecord* t) {
+  const Eigen::Quaterniond q(grasp.X_OG.linear());
+  const Eigen::Vector3d& p = grasp.X_OG.translation();
+  std::array<double, 7> x = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+  // q and -q are one rotation: spell it with its first nonzero component (w first) positive,
+  // and no -0.
+  double sign = 1;
+  for (int i = 3; i < 7; ++i)
+    if (x[i] != 0) {
+      sign = x[i] < 0 ? -1 : 1;
+      break;
+    }
+  for (int i = 3; i < 7; ++i) x[i] = sign * x[i] + 0.0;
+  t->X_OG = x;
   t->predicted_force_closure = grasp.quality.force_closure;
   t->epsilon = grasp.quality.epsilon;
   t->metrics = MetricsToJson(grasp.quality);

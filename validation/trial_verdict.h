@@ -31,8 +31,8 @@ std::string TrialOutcome(const TrialRecord& t);
 int DecidingSnapshot(const TrialRecord& t);
 
 // The planner's prediction for a trial of `grasp`, the one writer of a record's analytic fields:
-// predicted_force_closure, epsilon, and metrics = every metric of planner/metrics.h plus
-// "score" (the ranking key the grasp was chosen by).
+// the planned pose X_OG, predicted_force_closure, epsilon, and metrics = every metric of
+// planner/metrics.h plus "score" (the ranking key the grasp was chosen by).
 void RecordPrediction(const GraspCandidate& grasp, TrialRecord* t);
 
 // Analytic metric of a trial by name ("epsilon" falls back to TrialRecord::epsilon).

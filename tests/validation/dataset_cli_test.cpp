@@ -2,14 +2,17 @@
 // with the verdicts, validate the export (--jobs 2), and the labels come back beside the verdicts.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "../cli_run.h"
+#include "tests/validation/csv_table.h"
 #include "validation/dataset_grasps.h"
 
 namespace graspcheck {
@@ -20,6 +23,11 @@ using testing::CliRun;
 
 CliRun Tool(const std::string& args) { return testing::RunGraspcheck(args); }
 const std::string kBox = std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/box.obj";
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 std::vector<nlohmann::json> Records(const fs::path& trials) {
   std::vector<nlohmann::json> out;
@@ -54,10 +62,30 @@ TEST(DatasetCli, ExportedVerdictsComeBackAsTheDatasetsLabels) {
     const auto& label = imported[k]["dataset"];
     EXPECT_EQ(label["format"], "acronym");
     EXPECT_EQ(label["label_name"], "object_in_gripper");
-    if (!label["label"].is_null())  // null: the planned trial did not count (unstable)
+    if (!label["label"].is_null()) {  // null: the planned trial did not count (unstable)
       EXPECT_EQ(label["label"], planned[k]["held_all"].get<bool>() ? 1.0 : 0.0) << k;
+    }
     EXPECT_EQ(imported[k]["gripper"], "parallel_jaw");
     EXPECT_TRUE(imported[k]["metrics"]["epsilon"].is_number());
+  }
+  // trials.csv: the dataset's label beside held_all, and the imported poses are the planned ones
+  // (ACRONYM's frame and back: 1e-12).
+  const auto planned_csv = testing::CsvTable(ReadText(d / "v1" / "trials.csv"));
+  const auto imported_csv = testing::CsvTable(ReadText(d / "v2" / "trials.csv"));
+  ASSERT_EQ(planned_csv.size(), 8u);  // 4 trials x (close, gravity6)
+  ASSERT_EQ(imported_csv.size(), 8u);
+  for (size_t r = 0; r < 8; ++r) {
+    const auto& row = imported_csv[r];
+    const auto& label = imported[r / 2]["dataset"];
+    EXPECT_EQ(row.at("dataset_format"), "acronym");
+    EXPECT_EQ(row.at("dataset_label_name"), "object_in_gripper");
+    EXPECT_EQ(row.at("dataset_label"), label["label"].is_null() ? "" : label["label"].get<double>() ? "1" : "0") << r;
+    EXPECT_EQ(planned_csv[r].at("dataset_label"), "");
+    for (const char* k : {"p_OG_x", "p_OG_y", "p_OG_z"})
+      EXPECT_NEAR(std::stod(row.at(k)), std::stod(planned_csv[r].at(k)), 1e-12) << r << " " << k;
+    double dot = 0;  // q and -q are one rotation (a half turn's w = +-1e-17 may pick either)
+    for (const char* k : {"q_OG_w", "q_OG_x", "q_OG_y", "q_OG_z"}) dot += std::stod(row.at(k)) * std::stod(planned_csv[r].at(k));
+    EXPECT_NEAR(std::abs(dot), 1.0, 1e-12) << r;
   }
   CliRun n = Tool("export " + dir + "/plan/grasps.json --format npy --out " + dir + "/g.npy");
   ASSERT_EQ(n.code, 0) << n.out;

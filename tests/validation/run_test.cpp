@@ -52,12 +52,15 @@ TEST(Run, WritesACompleteFolderAndReportsTheFailingObject) {
   EXPECT_EQ(failed, 2);  // bad_mesh with both grippers; the others all ran
   // CSV: header + one row per trial per protocol.
   EXPECT_EQ(CountLines(ReadAll(dir + "/trials.csv")), 1 + static_cast<int>(r.trials.size() * suite.protocols.size()));
-  // The CSV is rectangular and its numeric columns parse (what pandas.read_csv needs).
+  // The CSV is rectangular, its numeric columns parse (what pandas.read_csv needs), it is tidy
+  // (no list packed in a cell, no -1 for a missing value) and every simulated row has its pose.
   if (std::system("command -v python3 > /dev/null 2>&1") == 0) {
     const std::string check =
         "python3 -c \"import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); "
         "assert len(r) > 0 and all(None not in x for x in r); "
-        "[float(x[k]) for x in r for k in ('epsilon','max_translation_m','sim_time_s') if x[k] != '']\" " +
+        "[float(x[k]) for x in r for k in ('epsilon','max_translation_m','sim_time_s','time_to_slip_s') if x[k] != '']; "
+        "assert all(';' not in v and v != '-1' for x in r for v in x.values()); "
+        "assert all(float(x['q_OG_w']) >= 0 for x in r if x['protocol'] != '')\" " +
         dir + "/trials.csv";
     EXPECT_EQ(std::system(check.c_str()), 0) << "trials.csv does not parse as a rectangular CSV";
   }

@@ -82,6 +82,7 @@ inline Pipeline SyntheticPipeline(SyntheticOptions opt = {}) {
     if (opt.sleep_ms) std::this_thread::sleep_for(std::chrono::milliseconds(opt.sleep_ms));
     std::mt19937_64 rng(u.seed ^ (0x9e3779b97f4a7c15ull * static_cast<uint64_t>(gid + 1)));
     TrialRecord t;
+    t.X_OG = std::array<double, 7>{0.001 * gid, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0};  // as RecordPrediction writes it
     const double quality = Unit01(rng);
     t.predicted_force_closure = quality > 0.3;
     t.epsilon = t.predicted_force_closure ? 0.2 * quality : 0.0;

@@ -13,6 +13,8 @@
 #include "validation/cli/parse.h"
 #include "planner/gripper.h"
 #include "validation/preset_files.h"
+#include "validation/trial_verdict.h"
+#include "validation/trials_csv.h"
 #include "validation/validate_run.h"
 #include "validation/validate_summary.h"
 
@@ -28,7 +30,9 @@ constexpr const char* kAbout =
     "file (ACRONYM .h5, isaac_grasp .yaml, GraspNet .npy/.npz, N x 4 x 4 poses .npy/.csv, MultiGripperGrasp\n"
     ".json; docs/datasets.md) whose labels are kept beside the verdicts. Imported grasps are scored by\n"
     "closing the gripper at their poses (metrics null, with the reason, where closing touches nothing).\n"
-    "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).";
+    "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).\n"
+    "At the end DIR/trials.csv holds the same trials as a tidy table (docs/trials.md) and DIR/validate.json\n"
+    "the summary.";
 
 // The protocols as the help lists them, from the registry (sim/protocol_registry.h).
 std::string ProtocolNames() {
@@ -150,6 +154,10 @@ int RunValidate(const std::vector<std::string>& argv) {
   const OutcomeCounts counts = CountOutcomes(sum->records);
   const nlohmann::json summary = ValidateSummaryJson(in, *job, *sum, counts, jobs, notes);
   if (auto st = WriteFileAtomic((std::filesystem::path(out) / "validate.json").string(), summary.dump(1) + "\n");
+      !st.ok())
+    return Fail(kExitIoError, st.error().ToString());
+  if (auto st = WriteFileAtomic((std::filesystem::path(out) / "trials.csv").string(),
+                                TrialsCsv(sum->records, MetricNames(sum->records)));
       !st.ok())
     return Fail(kExitIoError, st.error().ToString());
   std::printf("validate: %s with %s: %zu trials (%d run, %d resumed, %d errors, %d unstable) in %.2f s, %.1f trials/s\n",
