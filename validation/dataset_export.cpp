@@ -11,12 +11,16 @@
 
 namespace graspcheck {
 
-Expected<GraspExport> MakeGraspExport(const std::string& grasps_path, const std::string& trials_path, bool all) {
+Expected<GraspExport> MakeGraspExport(const std::string& grasps_path, const std::string& trials_path, bool all,
+                                      std::vector<std::string>* warnings) {
   auto file = ReadGraspFile(grasps_path);
   if (!file) return file.error();
   std::map<int, double> held;
   if (!trials_path.empty()) {
-    auto trials = ReadTrialsJsonl(trials_path);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(trials_path, ec))
+      return MakeError(ErrorCode::kFileNotFound, "cannot read " + trials_path);
+    auto trials = ReadTrialsJsonl(trials_path, warnings);
     if (!trials) return trials.error();
     for (const auto& t : *trials)
       if (TrialCounts(t)) held[t.grasp_id] = t.held_all ? 1.0 : 0.0;

@@ -79,7 +79,7 @@ enum class TaskKind { kPlan, kFigures, kTrial, kFinish };
 struct Task {
   TaskKind kind = TaskKind::kPlan;
   size_t unit = 0;
-  int grasp_id = -1;  // kTrial only
+  std::vector<int> grasp_ids;  // kTrial only: one, or a batch of one unit (RunOptions::trial_batch)
 };
 
 // A-priori cost of a unit, to plan the expensive ones first (their trials then overlap with
@@ -119,18 +119,29 @@ struct Prior {
   std::map<std::string, UnitResult> units;  // finished units by key
 };
 
-// One run of a suite: the scheduler's shared state and its four kinds of task. Each Run*
+// The one trial runner: the scheduler's shared state and its four kinds of task. Each Run*
 // task is called without the lock and merges its result under it. Every member below `mutex`
-// is guarded by it.
+// is guarded by it. With a folder (RunSuite) it keeps a suite's results-folder layout: unit
+// folders, figures.json, units/<key>.json, and it names every trial after its unit; without
+// one (RunUnits) it only journals the trials and the pipeline names them.
 class SuiteRun {
  public:
-  SuiteRun(const Suite& suite, const Pipeline& pipeline, const RunOptions& options, RunFolder* folder)
+  SuiteRun(const Suite& suite, const Pipeline& pipeline, const RunOptions& options, RunFolder* folder,
+           std::string journal_path)
       : suite_(suite), pipeline_(pipeline), options_(options), folder_(folder), out_(options.out_dir),
-        trials_path_((fs::path(out_).string() + "/trials.jsonl")), tracing_(!options.trace_path.empty()) {}
+        trials_path_(std::move(journal_path)), tracing_(!options.trace_path.empty()) {}
 
-  void Schedule(const Prior& prior);
+  void Schedule(std::vector<SuiteUnit> units, const Prior& prior);
   void Work(int worker_index);
   Expected<RunResults> Report();
+  // The status of the run's writes, the units' results and the trials (RunUnits).
+  Expected<UnitsRun> Collect() {
+    if (!io_status_) return io_status_.error();
+    return UnitsRun{results_, WantedTrials()};
+  }
+  // Runs every task on options.jobs workers (this thread and jobs - 1 more), with the
+  // progress thread.
+  void RunAll();
   // Calls options.progress every progress_period until StopProgress, then once more.
   void ReportProgress();
   void StopProgress() {
@@ -147,7 +158,7 @@ class SuiteRun {
   Expected<PlannedUnit> PlanOrReload(size_t i);
   void RunPlan(size_t i);
   void RunFigures(size_t i);
-  void RunTrial(size_t i, int gid);
+  void RunTrials(size_t i, const std::vector<int>& gids);
   void RunFinish(size_t i);
   void RunTask(const Task& t);
   // Claims and writes a file of the folder (relative path).
@@ -158,7 +169,7 @@ class SuiteRun {
   }
   bool PopTask(Task* t);
   void TaskDone(size_t i) {
-    if (--pending_[i] == 0) finish_queue_.push_back({TaskKind::kFinish, i, -1});
+    if (--pending_[i] == 0) finish_queue_.push_back({TaskKind::kFinish, i, {}});
   }
   ProgressState Snapshot() const;  // under the lock
   std::vector<TrialRecord> WantedTrials();
@@ -252,6 +263,16 @@ bool SuiteRun::PopTask(Task* t) {
     if (!q->empty()) {
       *t = q->front();
       q->pop_front();
+      if (t->kind == TaskKind::kTrial) {
+        // A batch: more trials of the same unit, at most an even share of what is left so
+        // that the run does not end on one worker's batch.
+        const size_t share = std::max<size_t>(1, (trial_queue_.size() + 1) / static_cast<size_t>(std::max(1, options_.jobs)));
+        const size_t batch = std::min<size_t>(static_cast<size_t>(std::max(1, options_.trial_batch)), share);
+        while (t->grasp_ids.size() < batch && !trial_queue_.empty() && trial_queue_.front().unit == t->unit) {
+          t->grasp_ids.push_back(trial_queue_.front().grasp_ids.front());
+          trial_queue_.pop_front();
+        }
+      }
       return true;
     }
   return false;
@@ -262,9 +283,9 @@ Status SuiteRun::WriteOwned(const std::string& rel, const std::string& text) {
   return WriteFileAtomic((fs::path(out_) / rel).string(), text);
 }
 
-void SuiteRun::Schedule(const Prior& prior) {
+void SuiteRun::Schedule(std::vector<SuiteUnit> units, const Prior& prior) {
   for (const auto& t : prior.trials) done_trials_.insert({t.object, GripperStem(t.gripper), t.grasp_id});
-  units_ = ShardUnits(SuiteUnits(suite_), options_.shard);
+  units_ = std::move(units);
   const size_t n = units_.size();
   planned_.resize(n);
   plan_progress_.clear();
@@ -301,7 +322,7 @@ void SuiteRun::Schedule(const Prior& prior) {
   std::vector<uintmax_t> cost(n, 0);
   for (size_t i : to_plan) cost[i] = UnitCostEstimate(units_[i]);
   std::stable_sort(to_plan.begin(), to_plan.end(), [&](size_t a, size_t b) { return cost[a] > cost[b]; });
-  for (size_t i : to_plan) plan_queue_.push_back({TaskKind::kPlan, i, -1});
+  for (size_t i : to_plan) plan_queue_.push_back({TaskKind::kPlan, i, {}});
 }
 
 Expected<PlannedUnit> SuiteRun::PlanOrReload(size_t i) {
@@ -326,7 +347,8 @@ void SuiteRun::RunPlan(size_t i) {
   const auto t0 = Clock::now();
   // The unit's folder belongs to the run that creates it.
   std::error_code ec;
-  Status claimed = fs::exists(fs::path(out_) / UnitDir(u), ec) ? Status(Ok{}) : folder_->ClaimFolder(UnitDir(u), true);
+  Status claimed = !folder_ || fs::exists(fs::path(out_) / UnitDir(u), ec) ? Status(Ok{})
+                                                                           : folder_->ClaimFolder(UnitDir(u), true);
   Expected<PlannedUnit> planned =
       claimed ? PlanOrReload(i) : Expected<PlannedUnit>(MakeError(ErrorCode::kIoError, claimed.error().message));
   auto p = std::make_shared<PlannedUnit>();
@@ -346,7 +368,7 @@ void SuiteRun::RunPlan(size_t i) {
   p->info.planned_trials = static_cast<int>(p->grasp_ids.size());
   // Figures a previous session already drew are kept.
   std::optional<UnitResult> figs;
-  if (options_.resume && p->info.ok && pipeline_.figures)
+  if (options_.resume && folder_ && p->info.ok && pipeline_.figures)
     if (auto text = ReadFile(FiguresJson(u))) {
       auto j = ParseJsonText(*text, FiguresJson(u));
       if (auto f = j ? UnitResultFromJson(*j) : Expected<UnitResult>(j.error())) figs = std::move(*f);
@@ -363,17 +385,17 @@ void SuiteRun::RunPlan(size_t i) {
   ++plan_cost_n_;
   trials_planned_ += static_cast<int>(p->grasp_ids.size());
   pending_[i] = 1;  // released below, once every task of the unit is queued
-  if (p->info.ok && pipeline_.figures) {
+  if (p->info.ok && pipeline_.figures && folder_) {
     if (figs) {
       figure_info_[i] = std::move(figs);
     } else {
-      figures_queue_.push_back({TaskKind::kFigures, i, -1});
+      figures_queue_.push_back({TaskKind::kFigures, i, {}});
       ++pending_[i];
     }
   }
   for (int gid : p->grasp_ids)
     if (!done_trials_.count({u.object.name, GripperStem(u.gripper), gid})) {
-      trial_queue_.push_back({TaskKind::kTrial, i, gid});
+      trial_queue_.push_back({TaskKind::kTrial, i, {gid}});
       ++pending_[i];
     }
   TaskDone(i);
@@ -398,29 +420,46 @@ void SuiteRun::RunFigures(size_t i) {
   TaskDone(i);
 }
 
-void SuiteRun::RunTrial(size_t i, int gid) {
+void SuiteRun::RunTrials(size_t i, const std::vector<int>& gids) {
   const SuiteUnit& u = units_[i];
-  const auto t0 = Clock::now();
-  TrialRecord rec;
-  try {
-    rec = pipeline_.simulate(suite_, u, *planned_[i], gid, out_, UnitDir(u));
-  } catch (const std::exception& e) {
-    rec.error = std::string("trial crashed: ") + e.what();
+  std::vector<TrialRecord> recs(gids.size());
+  for (size_t k = 0; k < gids.size(); ++k) {
+    const auto t0 = Clock::now();
+    TrialRecord& rec = recs[k];
+    try {
+      rec = pipeline_.simulate(suite_, u, *planned_[i], gids[k], out_, UnitDir(u));
+    } catch (const std::exception& e) {
+      rec.error = std::string("trial crashed: ") + e.what();
+    }
+    if (folder_) {
+      // The harness names a suite's trials, so that resume, merge and regress can match them.
+      rec.object = u.object.name;
+      rec.gripper = GripperStem(u.gripper);
+      rec.grasp_id = gids[k];
+    }
+    if (rec.wall_time <= 0) rec.wall_time = Seconds(t0, Clock::now());
   }
-  // The harness names trials, so that resume, merge and regress can match them.
-  rec.object = u.object.name;
-  rec.gripper = GripperStem(u.gripper);
-  rec.grasp_id = gid;
-  if (rec.wall_time <= 0) rec.wall_time = Seconds(t0, Clock::now());
-  // On disk before the trial counts as done (one O_APPEND write per line: never interleaved).
-  const Status s = AppendTrial(trials_path_, rec);
+  if (pipeline_.after_trials) {
+    try {
+      pipeline_.after_trials(suite_, u, *planned_[i], &recs);
+    } catch (const std::exception& e) {
+      for (auto& rec : recs) rec.snapshot_error = std::string("snapshot failed: ") + e.what();
+    }
+  }
+  // On disk before a trial counts as done (one O_APPEND write per line: never interleaved).
+  Status s = Ok{};
+  if (!trials_path_.empty())
+    for (const auto& rec : recs)
+      if (s) s = AppendTrial(trials_path_, rec);
   std::lock_guard<std::mutex> lock(mutex_);
   Record(s);
-  trial_cost_sum_ += rec.wall_time;
-  ++trial_cost_n_;
-  unit_trials_[i].push_back(std::move(rec));
-  ++trials_done_;
-  TaskDone(i);
+  for (auto& rec : recs) {
+    trial_cost_sum_ += rec.wall_time;
+    ++trial_cost_n_;
+    unit_trials_[i].push_back(std::move(rec));
+    ++trials_done_;
+    TaskDone(i);
+  }
 }
 
 void SuiteRun::RunFinish(size_t i) {
@@ -455,7 +494,7 @@ void SuiteRun::RunFinish(size_t i) {
   }
   info.sim_seconds = 0;
   for (const auto& t : trials) info.sim_seconds += t.wall_time;
-  const Status s = WriteOwned("units/" + u.key + ".json", ToJson(info).dump(2) + "\n");
+  const Status s = folder_ ? WriteOwned("units/" + u.key + ".json", ToJson(info).dump(2) + "\n") : Status(Ok{});
   std::lock_guard<std::mutex> lock(mutex_);
   Record(s);
   results_[i] = info;
@@ -467,7 +506,7 @@ void SuiteRun::RunTask(const Task& t) {
   switch (t.kind) {
     case TaskKind::kPlan: RunPlan(t.unit); break;
     case TaskKind::kFigures: RunFigures(t.unit); break;
-    case TaskKind::kTrial: RunTrial(t.unit, t.grasp_id); break;
+    case TaskKind::kTrial: RunTrials(t.unit, t.grasp_ids); break;
     case TaskKind::kFinish: RunFinish(t.unit); break;
   }
 }
@@ -495,7 +534,7 @@ void SuiteRun::Work(int worker_index) {
       RunTask(t);
       TraceEvent e;
       if (tracing_)
-        e = timer.Finish(start_, units_[t.unit].key + (t.kind == TaskKind::kTrial ? " #" + std::to_string(t.grasp_id) : ""),
+        e = timer.Finish(start_, units_[t.unit].key + (t.kind == TaskKind::kTrial ? " #" + std::to_string(t.grasp_ids.front()) : ""),
                          KindName(t.kind), worker_index);
       lock.lock();
       if (tracing_) trace_.push_back(std::move(e));
@@ -517,6 +556,16 @@ void SuiteRun::Work(int worker_index) {
     }
     cv_.wait(lock);
   }
+}
+
+void SuiteRun::RunAll() {
+  std::thread progress([this] { ReportProgress(); });
+  std::vector<std::thread> threads;
+  for (int k = 1; k < options_.jobs; ++k) threads.emplace_back([this, k] { Work(k); });
+  Work(0);
+  for (auto& t : threads) t.join();
+  StopProgress();
+  progress.join();
 }
 
 // Every trial, without those a resumed folder holds for grasps its unit no longer plans.
@@ -631,16 +680,24 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   auto prior = PrepareFolder(suite, options, folder->get());
   if (!prior) return prior.error();
   if (auto s = MakeDirectories((fs::path(options.out_dir) / "units").string()); !s) return s.error();
-  SuiteRun run(suite, pipeline, options, folder->get());
-  run.Schedule(*prior);
-  std::thread progress([&run] { run.ReportProgress(); });
-  std::vector<std::thread> threads;
-  for (int k = 1; k < options.jobs; ++k) threads.emplace_back([&run, k] { run.Work(k); });
-  run.Work(0);
-  for (auto& t : threads) t.join();
-  run.StopProgress();
-  progress.join();
+  SuiteRun run(suite, pipeline, options, folder->get(), (fs::path(options.out_dir) / "trials.jsonl").string());
+  run.Schedule(ShardUnits(SuiteUnits(suite), options.shard), *prior);
+  run.RunAll();
   return run.Report();
+}
+
+Expected<UnitsRun> RunUnits(const Suite& suite, const std::vector<SuiteUnit>& units, const Pipeline& pipeline,
+                            const RunOptions& options, const std::string& journal_path,
+                            const std::vector<TrialRecord>& prior) {
+  if (!pipeline.plan || !pipeline.simulate)
+    return MakeError(ErrorCode::kInvalidArgument, "the pipeline lacks a plan or simulate stage");
+  if (options.jobs < 1) return MakeError(ErrorCode::kInvalidArgument, "jobs must be >= 1");
+  Prior p;
+  p.trials = prior;
+  SuiteRun run(suite, pipeline, options, nullptr, journal_path);
+  run.Schedule(units, p);
+  run.RunAll();
+  return run.Collect();
 }
 
 Expected<RunResults> ReportFolder(const std::string& dir) {

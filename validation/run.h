@@ -50,6 +50,12 @@ struct Pipeline {
   std::function<void(const Suite&, const SuiteUnit&, const PlannedUnit&, const std::string& out_dir,
                      const std::string& unit_dir, UnitResult* info)>
       figures;
+  // Optional: called on the worker with the trials it just simulated (up to
+  // RunOptions::trial_batch of one unit, in task order) before they are journaled; it may fill
+  // their snapshot fields. Drawing a batch of snapshots in a row keeps the simulator's and the
+  // renderer's caches warm instead of alternating them.
+  std::function<void(const Suite&, const SuiteUnit&, const PlannedUnit&, std::vector<TrialRecord>* trials)>
+      after_trials;
   // Optional, for resume: the plan an interrupted run finished and stored under unit_dir,
   // without planning again (kFileNotFound when there is none, then the unit is planned).
   std::function<Expected<PlannedUnit>(const Suite&, const SuiteUnit&, const std::string& out_dir,
@@ -79,6 +85,10 @@ struct RunOptions {
   // and thread-CPU time) is written there as Chrome trace-event JSON (chrome://tracing,
   // ui.perfetto.dev): where the time goes with several jobs.
   std::string trace_path;
+  // Trials a worker takes at once (Pipeline::after_trials sees them together). A trial reaches
+  // trials.jsonl after its batch, so a killed run may rerun up to trial_batch - 1 finished
+  // trials per worker.
+  int trial_batch = 1;
 };
 
 // Runs the suite into options.out_dir, which it locks (a second run on it is kInvalidArgument).
@@ -86,6 +96,21 @@ struct RunOptions {
 // otherwise); a torn last line of trials.jsonl is cut off and orphan temporary files are
 // removed first. The first failed write (kIoError) stops the run: no further task starts.
 Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, const RunOptions& options);
+
+// The one trial runner under RunSuite and RunValidation (validate_run.h: a suite of one unit),
+// for a folder that is not laid out as a suite's results folder. It plans each unit, runs its
+// trials on options.jobs workers (options.out_dir, shard, replace, resume's folder checks and
+// trace_path are not read) and appends every finished trial to `journal_path` at once ("" =
+// none); the caller locks and prepares the folder. `prior` holds trials a resume keeps; they
+// are not run again. Trials are named by the pipeline's simulate stage (not by the unit).
+// Returns every unit's result and every trial (prior and new) in unit order, then task order.
+struct UnitsRun {
+  std::vector<UnitResult> units;
+  std::vector<TrialRecord> trials;
+};
+Expected<UnitsRun> RunUnits(const Suite& suite, const std::vector<SuiteUnit>& units, const Pipeline& pipeline,
+                            const RunOptions& options, const std::string& journal_path,
+                            const std::vector<TrialRecord>& prior);
 
 // Rewrites the summary, CSV, JUnit and report of an existing results folder from its
 // trials.jsonl and unit files (no planning or simulation).

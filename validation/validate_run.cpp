@@ -2,15 +2,10 @@
 #include "validation/validate_run.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <filesystem>
 #include <map>
 #include <mutex>
-#include <set>
-#include <sstream>
-#include <thread>
 
 #include "planner/acd.h"
 #include "planner/collision_shape.h"
@@ -21,6 +16,7 @@
 #include "planner/scene_io.h"
 #include "planner/quality.h"
 #include "validation/dataset_grasps.h"
+#include "validation/run.h"
 #include "validation/results_folder.h"
 #include "validation/suite.h"
 #include "validation/trials_jsonl.h"
@@ -291,7 +287,8 @@ Status ReadResumedTrials(const ValidationJob& job, const std::string& trials_pat
 // records/done; then the journal is rewritten to hold exactly them, in grasp order, before new
 // ones are appended, and job.json records the job.
 Expected<std::unique_ptr<RunFolder>> OpenJournal(const ValidationJob& job, const ValidateOptions& opt,
-                                                 std::vector<TrialRecord>* records, std::vector<char>* done) {
+                                                 std::vector<TrialRecord>* records, std::vector<char>* done,
+                                                 std::vector<std::string>* lines) {
   const std::filesystem::path dir = std::filesystem::path(opt.trials_path).parent_path();
   auto folder = RunFolder::Open(dir.empty() ? "." : dir.string());
   if (!folder) return folder.error();
@@ -309,142 +306,176 @@ Expected<std::unique_ptr<RunFolder>> OpenJournal(const ValidationJob& job, const
     if (it == finished.end()) continue;
     (*records)[i] = it->second;
     (*done)[i] = 1;
-    kept.push_back(finished_line[job.grasps[i].id]);
+    (*lines)[i] = finished_line[job.grasps[i].id];
+    kept.push_back((*lines)[i]);
   }
   if (auto st = WriteTrialLines(opt.trials_path, kept); !st.ok()) return st.error();
   return folder;
 }
 
+// What the validate pipeline's stages share (a suite of one unit: the job).
+struct JobState {
+  const ValidationJob* job = nullptr;
+  const ValidateOptions* options = nullptr;
+  std::map<int, size_t> index_of_id;      // grasp id -> position in job.grasps
+  std::shared_ptr<PresetRunner> presets;  // thread-safe: one for every worker
+  std::vector<char> threw;                // per grasp: RunTrial threw (no after_trial for it)
+  // Bullet contexts are not thread-safe: a worker takes one, uses it, puts it back.
+  mutable std::mutex mutex;
+  mutable std::vector<std::shared_ptr<SimContext>> contexts;
+};
+
+TrialRecord SimulateJobTrial(JobState& st, int grasp_id) {
+  const ValidationJob& job = *st.job;
+  const size_t i = st.index_of_id.at(grasp_id);
+  const GraspCandidate& g = job.grasps[i];
+  std::shared_ptr<SimContext> ctx;
+  {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (!st.contexts.empty()) {
+      ctx = st.contexts.back();
+      st.contexts.pop_back();
+    }
+  }
+  TrialRecord rec;
+  try {
+    if (!ctx) {
+      auto made = MakeSimContext(job.gripper, job.object, job.params);
+      if (!made) throw std::runtime_error(made.error().ToString());
+      ctx = *made;
+    }
+    std::vector<SimState> states;
+    rec = RunTrial(*ctx, g, job.protocols, &states);
+    RecordPrediction(g, &rec);
+    AddImportInfo(job, i, &rec);
+    if (st.presets) rec.presets = st.presets->Run(g, rec);
+    rec.states = std::move(states);
+  } catch (const std::exception& e) {
+    rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
+    AddImportInfo(job, i, &rec);
+    st.threw[i] = 1;
+    ctx.reset();  // rebuild: the world may be in any state
+  }
+  if (ctx) {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    st.contexts.push_back(std::move(ctx));
+  }
+  return rec;
+}
+
+// Snapshots (after_trial) for a worker's batch of finished trials, before they are journaled.
+void AfterJobTrials(const JobState& st, std::vector<TrialRecord>* records) {
+  const ValidateOptions& opt = *st.options;
+  for (TrialRecord& r : *records) {
+    if (opt.after_trial && !st.threw[st.index_of_id.at(r.grasp_id)]) {
+      try {
+        opt.after_trial(&r, r.states);
+      } catch (const std::exception& e) {
+        r.snapshot_error = std::string("snapshot failed: ") + e.what();
+      }
+    }
+    if (!opt.keep_states) r.states.clear();
+  }
+}
+
 }  // namespace
 
+// The job is a suite of one unit, run by the one trial runner (run.h, RunUnits): its plan stage
+// hands out the job's grasps, its simulate stage runs one.
 Expected<ValidateSummary> RunValidation(const ValidationJob& job, const ValidateOptions& opt) {
   if (!job.gripper) return MakeError(ErrorCode::kInvalidArgument, "no gripper");
   if (auto st = CheckProtocols(job.protocols); !st.ok()) return st.error();
+  if (opt.jobs < 1) return MakeError(ErrorCode::kInvalidArgument, "jobs must be >= 1");
   const auto t0 = Clock::now();
-  ValidateSummary sum;
+  auto state = std::make_shared<JobState>();
+  state->job = &job;
+  state->options = &opt;
+  state->threw.assign(job.grasps.size(), 0);
+  for (size_t i = 0; i < job.grasps.size(); ++i)
+    if (!state->index_of_id.emplace(job.grasps[i].id, i).second)
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "grasp id " + std::to_string(job.grasps[i].id) + " appears twice: trials are named by grasp id");
   const int n = static_cast<int>(job.grasps.size());
   std::vector<TrialRecord> records(n);
   std::vector<char> done(n, 0);
+  std::vector<std::string> lines(n);  // resumed records' lines, byte for byte
 
   // Resume: keep this job's finished records (trials_jsonl.h: a torn last line is not one),
   // skip those grasps. The folder stays locked while the trials run.
   std::unique_ptr<RunFolder> folder;
   if (!opt.trials_path.empty()) {
-    auto opened = OpenJournal(job, opt, &records, &done);
+    auto opened = OpenJournal(job, opt, &records, &done, &lines);
     if (!opened) return opened.error();
     folder = std::move(*opened);
   }
-  const std::vector<char> resumed = done;
-  sum.resumed = static_cast<int>(std::count(done.begin(), done.end(), 1));
+  ValidateSummary sum;
+  std::vector<TrialRecord> prior;
+  for (int i = 0; i < n; ++i)
+    if (done[i]) prior.push_back(records[i]);
+  sum.resumed = static_cast<int>(prior.size());
   // One context up front: a bad object or parameter set stops the run with a clear error.
   auto first = MakeSimContext(job.gripper, job.object, job.params);
   if (!first) return first.error();
-  std::shared_ptr<PresetRunner> presets;  // thread-safe: one for every worker
+  state->contexts.push_back(*first);
   if (!job.presets.empty()) {
     auto made = PresetRunner::Make(job.gripper, job.object, job.params, job.presets);
     if (!made) return made.error();
-    presets = *made;
+    state->presets = *made;
   }
 
-  std::vector<int> todo;
-  for (int i = 0; i < n; ++i)
-    if (!done[i]) todo.push_back(i);
-  std::atomic<size_t> next{0};
-  std::mutex mutex;
-  std::condition_variable cv;
-  int written_upto = 0;  // records [0, written_upto) are on disk (or resumed)
-  Status write_status = Ok{};
-  std::atomic<bool> stop{false};  // the first failed write stops the run
-  int progress_done = sum.resumed;
-
-  // Appends every record whose predecessors are all done (called with the mutex held).
-  auto flush = [&]() {
-    while (written_upto < n && done[written_upto]) {
-      const int i = written_upto++;
-      if (!opt.trials_path.empty() && !resumed[i]) {
-        TrialRecord line = records[i];
-        if (!opt.keep_states) line.states.clear();
-        if (auto st = AppendTrial(opt.trials_path, line); !st.ok() && write_status.ok()) {
-          write_status = st;
-          stop = true;
-        }
-        ++progress_done;
-        if (opt.progress) opt.progress(progress_done, n);
-      }
+  Suite suite;
+  suite.name = "validate";
+  suite.protocols = job.protocols;
+  suite.grasps_per_object = n;
+  SuiteUnit unit;
+  unit.object.name = job.object.name;
+  unit.gripper = job.gripper->profile.name;
+  unit.key = job.object.name;
+  Pipeline pipeline;
+  pipeline.description = "validate: the job's grasps in Bullet";
+  pipeline.plan = [state](const Suite&, const SuiteUnit&, const std::string&, const std::string&,
+                          PlanProgress*) -> Expected<PlannedUnit> {
+    PlannedUnit pu;
+    for (const auto& g : state->job->grasps) {
+      pu.grasp_ids.push_back(g.id);
+      pu.epsilons.push_back(g.quality.epsilon);
     }
+    pu.state = state;
+    return pu;
   };
-
-  struct Finished {
-    int index;
-    TrialRecord record;  // with its states (cleared when written, unless keep_states)
-    bool ran = false;    // RunTrial returned (a trial that threw gets no after_trial)
+  pipeline.simulate = [state](const Suite&, const SuiteUnit&, const PlannedUnit&, int grasp_id, const std::string&,
+                              const std::string&) { return SimulateJobTrial(*state, grasp_id); };
+  pipeline.after_trials = [state](const Suite&, const SuiteUnit&, const PlannedUnit&, std::vector<TrialRecord>* trials) {
+    AfterJobTrials(*state, trials);
   };
-  const size_t batch = static_cast<size_t>(std::max(1, opt.after_trial_batch));
-  // Snapshots (after_trial) for a worker's finished trials, then their records to the writer.
-  auto hand_over = [&](std::vector<Finished>* finished) {
-    for (Finished& f : *finished) {
-      if (!opt.after_trial || !f.ran) continue;
-      try {
-        opt.after_trial(&f.record, f.record.states);
-      } catch (const std::exception& e) {
-        f.record.snapshot_error = std::string("snapshot failed: ") + e.what();
-      }
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    for (Finished& f : *finished) {
-      records[f.index] = std::move(f.record);
-      done[f.index] = 1;
-    }
-    finished->clear();
-    flush();
-    cv.notify_all();
-  };
-
-  auto worker = [&](std::shared_ptr<SimContext> ctx) {
-    std::vector<Finished> finished;
-    for (;;) {
-      const size_t k = stop ? todo.size() : next.fetch_add(1);
-      if (k >= todo.size()) break;
-      const int i = todo[k];
-      const GraspCandidate& g = job.grasps[i];
-      TrialRecord rec;
-      bool ran = false;
-      try {
-        if (!ctx) {
-          auto made = MakeSimContext(job.gripper, job.object, job.params);
-          if (!made) throw std::runtime_error(made.error().ToString());
-          ctx = *made;
-        }
-        std::vector<SimState> states;
-        rec = RunTrial(*ctx, g, job.protocols, &states);
-        RecordPrediction(g, &rec);
-        AddImportInfo(job, i, &rec);
-        if (presets) rec.presets = presets->Run(g, rec);
-        rec.states = std::move(states);
-        ran = true;
-      } catch (const std::exception& e) {
-        rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
-        AddImportInfo(job, i, &rec);
-        ctx.reset();  // rebuild: the world may be in any state
-      }
-      finished.push_back({i, std::move(rec), ran});
-      if (finished.size() >= batch) hand_over(&finished);
-    }
-    if (!finished.empty()) hand_over(&finished);
-  };
-
-  const int jobs = std::max(1, std::min<int>(opt.jobs, std::max<int>(1, static_cast<int>(todo.size()))));
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    flush();  // resumed prefix
+  RunOptions ro;
+  ro.jobs = std::max(1, std::min(opt.jobs, std::max(1, n - sum.resumed)));
+  ro.trial_batch = opt.after_trial ? std::max(1, opt.after_trial_batch) : 1;
+  if (opt.progress) {
+    ro.progress_period = 0.5;
+    ro.progress = [&opt, n, last = -1](const ProgressState& s) mutable {
+      if (s.trials_done == last) return;
+      last = s.trials_done;
+      opt.progress(s.trials_done, n);
+    };
   }
-  std::vector<std::thread> threads;
-  for (int t = 1; t < jobs; ++t) threads.emplace_back(worker, nullptr);
-  worker(*first);
-  for (auto& t : threads) t.join();
-  if (!write_status.ok()) return write_status.error();
+  auto ran = RunUnits(suite, {unit}, pipeline, ro, opt.trials_path, prior);
+  if (!ran) return ran.error();
 
-  sum.ran = static_cast<int>(todo.size());
+  // Every record in job order; the journal rewritten in that order (resumed lines kept byte
+  // for byte), so the file is identical for any job count.
+  for (auto& r : ran->trials) {
+    auto it = state->index_of_id.find(r.grasp_id);
+    if (it == state->index_of_id.end()) continue;
+    if (!done[it->second]) lines[it->second] = TrialLine(r);
+    records[it->second] = std::move(r);
+    done[it->second] = 1;
+  }
+  if (!opt.trials_path.empty()) {
+    lines.erase(std::remove(lines.begin(), lines.end(), std::string()), lines.end());
+    if (auto st = WriteTrialLines(opt.trials_path, lines); !st.ok()) return st.error();
+  }
+  sum.ran = n - sum.resumed;
   sum.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   sum.trials_per_second = sum.seconds > 0 ? sum.ran / sum.seconds : 0;
   for (auto& r : records) {

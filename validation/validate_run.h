@@ -1,8 +1,8 @@
-// Running many Bullet trials: `graspcheck validate`. A pool of --jobs workers (one SimContext
-// each) runs the grasps; records are appended to trials.jsonl in grasp order as soon as every
-// earlier one is done, so the file is identical for any job count and an interrupted run keeps
-// its finished trials (--resume skips them). A trial that throws or diverges is recorded
-// (error / unstable) and never ends the run.
+// Running many Bullet trials: `graspcheck validate`. The job is a suite of one unit, run by the
+// one trial runner of `run` (run.h, RunUnits) on --jobs workers: each record is appended to
+// trials.jsonl as its trial finishes, so an interrupted run keeps its finished trials (--resume
+// skips them), and when the run ends the file is rewritten in grasp order, identical for any job
+// count. A trial that throws or diverges is recorded (error / unstable) and never ends the run.
 #pragma once
 
 #include <functional>
@@ -54,7 +54,8 @@ struct ValidateOptions {
   // renderer's caches warm instead of alternating them. A record reaches trials.jsonl after its
   // batch, so an interrupted run may rerun up to after_trial_batch - 1 finished trials per worker.
   int after_trial_batch = 1;
-  // Progress: (done, total) after each record is written, from the writing thread.
+  // Progress: (done, total), resumed trials counted as done, every half second while the count
+  // moved and once at the end; never two calls at once.
   std::function<void(int done, int total)> progress;
 };
 

@@ -234,3 +234,35 @@ def test_the_docs_example_runs(tmp_path, monkeypatch):
     scope = {}
     exec(compile(block, "docs/python.md", "exec"), scope)
     assert len(scope["records"]["grasp_id"]) == len(scope["poses"])
+
+
+def test_records_from_jsonl_follows_the_torn_line_rule(cli, tmp_path):
+    """The module reads trials.jsonl with the library's one reader (docs/suite.md): a torn last
+    line is left out with a warning naming it, as `render sheet` and `run --report-only` do; a
+    damaged line before the last is unreadable_format, as for every command."""
+    plan = tmp_path / "plan"
+    cli("plan", BOX, "--candidates", 40, "--out", plan)
+    cli("validate", plan / "grasps.json", "--grasps", 3, "--protocols", "close", "--out", tmp_path / "v")
+    journal = tmp_path / "v" / "trials.jsonl"
+    lines = journal.read_text().splitlines()
+    assert len(lines) == 3
+    whole = gc.records_from_jsonl(journal)
+    assert whole["grasp_id"].tolist() == [json.loads(l)["grasp_id"] for l in lines]
+    # An interrupted append: two whole records and half of the third, without its newline.
+    torn = tmp_path / "torn.jsonl"
+    torn.write_text(lines[0] + "\n" + lines[1] + "\n" + lines[2][: len(lines[2]) // 2])
+    with pytest.warns(UserWarning, match=r"torn\.jsonl:3: torn last line"):
+        read = gc.records_from_jsonl(torn)
+    assert read["grasp_id"].tolist() == whole["grasp_id"].tolist()[:2]
+    # A terminated last line that is not JSON is torn too.
+    torn.write_text(lines[0] + "\n" + lines[1][:10] + "\n")
+    with pytest.warns(UserWarning, match=r"torn\.jsonl:2: torn last line"):
+        assert len(gc.records_from_jsonl(torn)["grasp_id"]) == 1
+    # Damage before the last line is not an interrupted write: a named error.
+    torn.write_text(lines[0][:10] + "\n" + lines[1] + "\n")
+    with pytest.raises(gc.Error) as e:
+        gc.records_from_jsonl(torn)
+    assert e.value.code == "unreadable_format" and "torn.jsonl:1:" in str(e.value)
+    with pytest.raises(gc.Error) as e:
+        gc.records_from_jsonl(tmp_path / "missing.jsonl")
+    assert e.value.code == "file_not_found"

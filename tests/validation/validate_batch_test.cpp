@@ -50,3 +50,23 @@ TEST(ValidateBatch, EveryTrialOnceAndTheSameRecords) {
 
 }  // namespace
 }  // namespace graspcheck
+
+namespace graspcheck {
+namespace {
+
+// Trials are named by grasp id (resume and the journal match them by it): a job that names two
+// grasps alike is refused before any trial runs.
+TEST(ValidateBatch, DuplicateGraspIdsAreRefused) {
+  auto c = BundledVerdictCase(GRASPCHECK_SOURCE_DIR, "parallel_jaw", "box", 3);
+  ASSERT_TRUE(c.ok()) << c.error().ToString();
+  ASSERT_GE(c->job.grasps.size(), 2u);
+  ValidationJob job = c->job;
+  job.grasps[1].id = job.grasps[0].id;
+  auto sum = RunValidation(job, ValidateOptions{});
+  ASSERT_FALSE(sum.ok());
+  EXPECT_EQ(sum.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(sum.error().message.find("appears twice"), std::string::npos) << sum.error().message;
+}
+
+}  // namespace
+}  // namespace graspcheck

@@ -107,6 +107,19 @@ TEST(ValidateCli, ResumeKeepsFinishedTrialsAndDropsATornLine) {
     for (int i = 0; i < 3; ++i) f << full[i] << "\n";
     f << full[3].substr(0, full[3].size() / 2);
   }
+  // Every reader applies the one torn-line rule (validation/trials_jsonl.h): read-only
+  // consumers keep the three whole records and name the torn line in a warning.
+  CliRun sheet = Tool("render sheet " + out + " -o " + out + "/sheet.png");
+  EXPECT_EQ(sheet.code, 0) << sheet.out;
+  EXPECT_NE(sheet.out.find("trials.jsonl:4: torn last line"), std::string::npos) << sheet.out;
+  EXPECT_NE(sheet.out.find("wrote " + out + "/sheet.png (3 trials"), std::string::npos) << sheet.out;
+  CliRun exported = Tool("export " + grasps + " --trials " + out + "/trials.jsonl --format npy -o " + out + "/x.npy");
+  EXPECT_EQ(exported.code, 0) << exported.out;
+  EXPECT_NE(exported.out.find("trials.jsonl:4: torn last line"), std::string::npos) << exported.out;
+  EXPECT_EQ(Tool("export " + grasps + " --trials " + out + "/missing.jsonl --format npy -o " + out + "/x.npy").code, 3);
+  fs::remove(out + "/sheet.png");
+  fs::remove(out + "/x.npy");
+  fs::remove(out + "/x_labels.csv");
   CliRun r = Tool("validate " + grasps + " --grasps 6 --resume --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("3 run, 3 resumed"), std::string::npos) << r.out;

@@ -23,8 +23,10 @@ int RunExport(const std::vector<std::string>& argv) {
   p.Flag("--all", &all, "every candidate, also those that failed the planner's geometric filters");
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (out.empty()) return Fail(kExitUsage, "missing_argument: export needs --out FILE");
-  auto e = MakeGraspExport(grasps, trials, all);
+  std::vector<std::string> warnings;
+  auto e = MakeGraspExport(grasps, trials, all, &warnings);
   if (!e) return Fail(e.error());
+  for (const auto& w : warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   if (auto st = WriteGraspExport(*e, format, out); !st) return Fail(st.error());
   std::printf("export: %zu grasps -> %s\n", e->X_OG.size(), out.c_str());
   return kExitOk;

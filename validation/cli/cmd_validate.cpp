@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kAbout =
     "Simulates each grasp in Bullet (docs/protocols.md) and appends one JSON line per trial to\n"
-    "DIR/trials.jsonl, in grasp order, as trials finish; --resume keeps finished trials.\n"
+    "DIR/trials.jsonl as trials finish (in grasp order once the run ends); --resume keeps finished trials.\n"
     "GRASPS is a grasps.json from `plan` (its object is loaded as planned: same mesh, same scale; a mesh\n"
     "that no longer matches is an object_mismatch error), or another planner's JSON/CSV of palm poses in\n"
     "the object frame (docs/grasps_format.md), which then needs --object and --gripper, or a dataset's grasp\n"
@@ -144,10 +144,7 @@ int RunValidate(const std::vector<std::string>& argv) {
       };
     }
   }
-  const bool tty = false;
-  opt.progress = [tty](int done, int total) {
-    if (done % 10 == 0 || done == total) std::fprintf(stderr, "validate: %d/%d trials\n", done, total);
-  };
+  opt.progress = [](int done, int total) { std::fprintf(stderr, "validate: %d/%d trials\n", done, total); };
   auto sum = RunValidation(*job, opt);
   if (!sum) return Fail(sum.error());
 

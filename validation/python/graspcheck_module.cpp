@@ -4,6 +4,7 @@
 // Error becomes graspcheck.Error with .code (ErrorCodeName, e.g. "file_not_found") and .message.
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -30,6 +31,7 @@
 #include "render/report_figures.h"
 #include "sim/simulate.h"
 #include "validation/dataset_grasps.h"
+#include "validation/trials_jsonl.h"
 #include "validation/validate_run.h"
 
 namespace py = pybind11;
@@ -388,6 +390,20 @@ py::tuple PyValidate(const std::string& mesh, const std::string& gripper, const 
   return py::make_tuple(lines, notes);
 }
 
+// A trials.jsonl read by the one reader and its torn-line rule (validation/trials_jsonl.h):
+// (each record's line, warnings). A torn last line is left out with a warning; damage anywhere
+// else is unreadable_format; a missing file is file_not_found (as `render sheet` has it).
+py::tuple PyReadTrials(const std::string& path) {
+  TrialsJournal journal;
+  {
+    py::gil_scoped_release release;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw LibraryError(MakeError(ErrorCode::kFileNotFound, "cannot read " + path));
+    journal = Unwrap(ReadTrialsJournal(path));
+  }
+  return py::make_tuple(journal.lines, journal.warnings);
+}
+
 // An H x W x 3 uint8 picture: the object ("object"), with its inertial axes ("axes"), or a
 // gripper at a pose X_OG ("grasp", the gripper open, as `render grasp` draws a pose without
 // joint values).
@@ -478,6 +494,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("read_dataset", &PyReadDataset, py::arg("path"), py::arg("format"), py::arg("gripper"), py::arg("frame"));
   m.def("validate", &PyValidate, py::arg("mesh"), py::arg("gripper"), py::arg("poses"), py::arg("openings"),
         py::arg("protocols"), py::arg("jobs"), py::arg("scale"), py::arg("collision"), py::arg("sim"));
+  m.def("read_trials", &PyReadTrials, py::arg("path"));
   m.def("render", &PyRender, py::arg("mesh"), py::arg("kind"), py::arg("gripper"), py::arg("pose"), py::arg("width"),
         py::arg("height"), py::arg("view"), py::arg("supersample"), py::arg("ground"), py::arg("scale"));
 }

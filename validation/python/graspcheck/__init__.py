@@ -8,6 +8,7 @@ name (``"file_not_found"``, ``"unreadable_format"``, ``"invalid_argument"``, ...
 Long calls release the GIL. See docs/python.md.
 """
 import json as _json
+import warnings as _warnings
 
 import numpy as _np
 
@@ -108,9 +109,14 @@ def validate(mesh, gripper, poses, protocols=None, jobs=_DEFAULTS["jobs"], scale
 
 def records_from_jsonl(path):
     """The records of a trials.jsonl (from `graspcheck validate` or `run`) as validate() returns
-    them, so the CLI's results and the module's line up column by column."""
-    with open(path) as f:
-        return _columns([_json.loads(line) for line in f if line.strip()])
+    them, so the CLI's results and the module's line up column by column. Read by the library's
+    one reader with its torn-line rule (docs/suite.md): a torn last line (an interrupted write)
+    is left out with a UserWarning naming it; a damaged line anywhere else raises Error
+    ("unreadable_format")."""
+    lines, torn = _core.read_trials(str(path))
+    for w in torn:
+        _warnings.warn(w)
+    return _columns([_json.loads(line) for line in lines])
 
 
 def render(mesh, kind="object", gripper="parallel_jaw", pose=None, width=_DEFAULTS["width"],
