@@ -10,6 +10,13 @@
 
 namespace graspcheck {
 
+FigureOptions ReportFigureOptions() {
+  FigureOptions o;
+  o.render.width = 480;
+  o.render.height = 360;
+  return o;
+}
+
 Expected<Image> RenderFigure(RenderScene scene, const FigureOptions& o) {
   if (o.ground && !scene.ground.enabled) PlaceGroundUnder(&scene);
   Camera camera;
@@ -36,6 +43,14 @@ Status WriteFigure(RenderScene scene, const FigureOptions& o, const std::string&
   return WritePng(*img, path, po);
 }
 
+RenderScene ObjectFigureScene(const TriangleMesh& mesh_O) {
+  RenderScene scene;
+  Material m;
+  m.rgba = figure_colors::kObject;
+  AddMesh(&scene, std::make_shared<TriangleMesh>(mesh_O), Eigen::Isometry3d::Identity(), m);
+  return scene;
+}
+
 RenderScene AxesFigureScene(const TriangleMesh& mesh_O, const MassProperties& mass) {
   RenderScene scene;
   AddInertialFrame(&scene, mass, mesh_O, Eigen::Isometry3d::Identity());
@@ -50,6 +65,19 @@ RenderScene DecompositionFigureScene(const std::vector<std::shared_ptr<const Tri
                                      const std::vector<std::shared_ptr<const TriangleMesh>>& hulls_O, double hull_alpha) {
   RenderScene scene;
   AddDecomposition(&scene, components_O, hulls_O, Eigen::Isometry3d::Identity(), hull_alpha);
+  return scene;
+}
+
+RenderScene GripperFigureScene(const GripperModel& model, const GripperConfiguration& q, bool profile_marks,
+                               std::vector<std::string>* warnings) {
+  const GripperVisual visual = BuildGripperVisual(model);
+  if (warnings) warnings->insert(warnings->end(), visual.warnings.begin(), visual.warnings.end());
+  RenderScene scene;
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear() = Eigen::Quaterniond::FromTwoVectors(model.profile.approach_G, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const std::vector<Eigen::Isometry3d> X_WL = GripperLinkPosesInWorld(model, X_WG, q);
+  AddGripper(&scene, visual, X_WL, profile_marks ? 0.35 : 1.0);
+  if (profile_marks) AddGripperProfileMarks(&scene, model, X_WL, X_WG);
   return scene;
 }
 
@@ -88,13 +116,14 @@ RenderScene GraspFigureScene(const TriangleMesh& object_O, const Scene* ps, cons
 }
 
 RenderScene SceneFigureScene(const Scene& ps, const TriangleMesh& object_O, const GripperModel* gripper,
-                             const GraspCandidate* grasp, double mu) {
+                             const GraspCandidate* grasp, double mu, double gripper_alpha,
+                             std::vector<std::string>* warnings) {
   RenderScene scene;
   AddSceneObstacles(&scene, ps);
   Material om;
   om.rgba = PaletteColor(0);
   AddMesh(&scene, std::make_shared<TriangleMesh>(object_O), ps.X_WO, om);
-  if (gripper && grasp) AddGraspTo(&scene, object_O, ps.X_WO, *gripper, *grasp, mu, 1.0, nullptr);
+  if (gripper && grasp) AddGraspTo(&scene, object_O, ps.X_WO, *gripper, *grasp, mu, gripper_alpha, warnings);
   return scene;
 }
 
@@ -108,13 +137,15 @@ Status WriteContactSheet(std::vector<SheetEntry> entries, const std::string& roo
   });
   std::vector<SheetCell> cells;
   int lost = 0;
-  for (const auto& e : entries) {
+  for (auto& e : entries) {
     SheetCell cell;
     cell.color = OutcomeColor(e.outcome);
     char buf[200];
     std::snprintf(buf, sizeof(buf), "%s #%d  eps %.3f  %s", e.object.c_str(), e.grasp_id, e.epsilon, e.outcome.c_str());
     cell.caption = buf;
-    if (!e.snapshot_png.empty()) {
+    if (e.image) {
+      cell.image = std::move(*e.image);
+    } else if (!e.snapshot_png.empty()) {
       const std::filesystem::path p = std::filesystem::path(e.snapshot_png).is_absolute()
                                           ? std::filesystem::path(e.snapshot_png)
                                           : std::filesystem::path(root_dir) / e.snapshot_png;

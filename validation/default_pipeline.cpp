@@ -17,6 +17,7 @@
 #include "render/contact_sheet.h"
 #include "render/figures.h"
 #include "render/renderer.h"
+#include "render/report_figures.h"
 #include "render/snapshots.h"
 #include "sim/protocol_registry.h"
 #include "sim/simulate.h"
@@ -67,19 +68,6 @@ std::vector<GraspCandidate> ChooseCandidates(const std::vector<GraspCandidate>& 
     chosen.push_back(ok[i]);
   }
   return chosen;
-}
-
-Status RenderFigureFile(const RenderScene& scene, const std::string& path, int w, int h) {
-  auto renderer = ThreadRenderer();
-  if (!renderer) return renderer.error();
-  auto camera = FrameSphere(SceneBoundingSphere(scene), "iso", double(w) / h);
-  if (!camera) return camera.error();
-  RenderOptions opt;
-  opt.width = w;
-  opt.height = h;
-  auto image = (*renderer)->Render(scene, *camera, opt);
-  if (!image) return image.error();
-  return WritePng(*image, path);
 }
 
 Expected<PlanningProblem> LoadUnitProblem(const SuiteUnit& unit) {
@@ -444,31 +432,27 @@ void RenderStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& p
       if (!frames.count(t.grasp_id) && !t.snapshots.empty())
         if (auto img = ReadPng((fs::path(out_dir) / t.snapshots[static_cast<size_t>(DecidingSnapshot(t))]).string()))
           frames[t.grasp_id] = std::move(*img);
-    std::vector<const TrialRecord*> order;
+    // The sheet `render sheet` draws (WriteContactSheet), from the pictures in memory.
+    std::vector<SheetEntry> entries;
     for (const auto& t : trials)
-      if (frames.count(t.grasp_id)) order.push_back(&t);
-    std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->epsilon > b->epsilon; });
-    std::vector<SheetCell> cells;
-    for (const auto* t : order) {
-      SheetCell c;
-      c.image = std::move(frames.at(t->grasp_id));
-      char cap[96];
-      const std::string outcome = TrialOutcome(*t);
-      std::snprintf(cap, sizeof cap, "#%d eps %.3f %s", t->grasp_id, t->epsilon, outcome.c_str());
-      c.caption = cap;
-      c.color = OutcomeColor(outcome);
-      cells.push_back(std::move(c));
-    }
-    if (cells.empty()) return;
+      if (frames.count(t.grasp_id)) {
+        SheetEntry e;
+        e.object = t.object;
+        e.grasp_id = t.grasp_id;
+        e.epsilon = t.epsilon;
+        e.outcome = TrialOutcome(t);
+        e.image = std::move(frames.at(t.grasp_id));
+        entries.push_back(std::move(e));
+      }
+    if (entries.empty()) return;
     SheetParams sp;
     sp.columns = 4;
     sp.cell_width = 200;
     sp.title = unit.object.name + " / " + unit.gripper + ", by predicted epsilon";
-    auto sheet = MakeContactSheet(cells, sp);
-    if (sheet && WritePng(*sheet, (dir / "contact_sheet.png").string()))
+    if (auto s = WriteContactSheet(std::move(entries), out_dir, sp, FigureOptions{}.dpi, (dir / "contact_sheet.png").string()))
       info->contact_sheet = (fs::path(unit_dir) / "contact_sheet.png").string();
-    else if (!sheet)
-      info->warnings.push_back("contact sheet: " + sheet.error().ToString());
+    else
+      info->warnings.push_back("contact sheet: " + s.error().ToString());
   }
 }
 
@@ -476,35 +460,28 @@ void FiguresStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& 
                   const std::string& unit_dir, UnitResult* info) {
   const auto& st = *std::static_pointer_cast<const UnitState>(planned.state);
   if (!suite.figures) return;
-  const int w = 480, h = 360;
+  // The figures `render decomposition` and `render grasp` draw (render/report_figures.h), at
+  // the report's size.
+  const FigureOptions fo = ReportFigureOptions();
   if (!st.part_meshes.empty()) {
-    RenderScene scene;
     std::vector<std::shared_ptr<const TriangleMesh>> parts, hulls;
     for (size_t k = 0; k < st.part_meshes.size(); ++k) {
       parts.push_back(std::make_shared<TriangleMesh>(st.part_meshes[k]));
       hulls.push_back(std::make_shared<TriangleMesh>(st.part_hulls[k]));
     }
-    AddDecomposition(&scene, parts, hulls, Eigen::Isometry3d::Identity());
-    PlaceGroundUnder(&scene);
     const std::string rel = (fs::path(unit_dir) / "decomposition.png").string();
-    if (auto s = RenderFigureFile(scene, (fs::path(out_dir) / rel).string(), w, h)) info->figures.push_back(rel);
-    else info->warnings.push_back("decomposition figure: " + s.error().ToString());
+    if (auto s = WriteFigure(DecompositionFigureScene(parts, hulls), fo, (fs::path(out_dir) / rel).string()))
+      info->figures.push_back(rel);
+    else
+      info->warnings.push_back("decomposition figure: " + s.error().ToString());
   }
   // The best-ranked simulated grasp with its contacts and friction cones.
   if (!st.candidates.empty()) {
-    const GraspCandidate& g = st.candidates.front();
-    RenderScene scene;
-    Material m;
-    m.rgba = figure_colors::kObject;
-    AddMesh(&scene, std::make_shared<TriangleMesh>(st.problem.object_O), Eigen::Isometry3d::Identity(), m);
-    const GripperVisual visual = BuildGripperVisual(*st.problem.gripper);
-    std::vector<Eigen::Isometry3d> X_WL = ComputeLinkPoses(*st.problem.gripper, g.q_grasp);
-    for (auto& X : X_WL) X = g.X_OG * X;
-    AddGripper(&scene, visual, X_WL, 0.6);
-    AddContacts(&scene, g.contacts, Eigen::Isometry3d::Identity(), st.problem.gripper->profile.friction, st.problem.rho);
-    PlaceGroundUnder(&scene);
+    const GripperModel& gripper = *st.problem.gripper;
+    const RenderScene scene =
+        GraspFigureScene(st.problem.object_O, nullptr, gripper, st.candidates.front(), gripper.profile.friction);
     const std::string rel = (fs::path(unit_dir) / "grasp.png").string();
-    if (auto s = RenderFigureFile(scene, (fs::path(out_dir) / rel).string(), w, h)) info->figures.push_back(rel);
+    if (auto s = WriteFigure(scene, fo, (fs::path(out_dir) / rel).string())) info->figures.push_back(rel);
     else info->warnings.push_back("grasp figure: " + s.error().ToString());
   }
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <unistd.h>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,7 +78,7 @@ struct RenderArgs {
   Common c;
   std::string units;
   bool transparent = false, no_shadows = false, no_ground = false, no_hulls = false;
-  double hull_alpha = 0.22;
+  double hull_alpha = kHullAlpha;
   double lambda = 0;
   int max_parts = static_cast<int>(settings::kMaxParts.default_value);  // decompose's (planner/settings.h)
   std::string opening = "open";
@@ -125,7 +126,7 @@ void DeclareFlags(const std::string& kind, Parser& p, RenderArgs& a) {
   }
   if (kind == "grasp" || kind == "scene") {
     p.Int("-i,--index", {"index", 0, 0, INT32_MAX, "", "candidate in file order (0 = best)"}, &a.index);
-    p.Real("--gripper-alpha", {"gripper_alpha", 0.45, 0.0, false, 1.0, "", "gripper opacity (grasp 0.45, scene 1)"},
+    p.Real("--gripper-alpha", {"gripper_alpha", kGraspGripperAlpha, 0.0, false, 1.0, "", "gripper opacity (grasp 0.45, scene 1)"},
            &a.gripper_alpha);
     p.Text("-g,--gripper", &a.gripper, "draw this gripper instead of the file's", "G");
   }
@@ -204,11 +205,7 @@ int RenderObject(const std::vector<std::string>& pos, const Common& c, bool axes
     for (const auto& w : warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
     return RenderAndWrite(AxesFigureScene(**mesh, mass->mass), c);
   }
-  RenderScene scene;
-  Material m;
-  m.rgba = figure_colors::kObject;
-  AddMesh(&scene, *mesh, Eigen::Isometry3d::Identity(), m);
-  return RenderAndWrite(std::move(scene), c);
+  return RenderAndWrite(ObjectFigureScene(**mesh), c);
 }
 
 // Component and hull OBJs of a decomposition folder: the order of decomposition.json when it
@@ -272,10 +269,8 @@ int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a
       comps.push_back(std::make_shared<TriangleMesh>(d->nodes[leaf].mesh_O));
       if (hulls_on) hulls.push_back(std::make_shared<TriangleMesh>(d->nodes[leaf].hull_O));
     }
-    RenderScene scene;
-    AddDecomposition(&scene, comps, hulls, Eigen::Isometry3d::Identity(), hull_alpha);
     std::printf("%zu components (lambda %.4g m, %.3f s)\n", comps.size(), d->lambda_used, d->seconds);
-    return RenderAndWrite(std::move(scene), c);
+    return RenderAndWrite(DecompositionFigureScene(comps, hulls, hull_alpha), c);
   }
   std::vector<std::string> comp_files, hull_files;
   if (Status st = FindDecompositionFiles(pos[0], &comp_files, &hull_files); !st.ok()) return Fail(st.error());
@@ -292,10 +287,8 @@ int RenderDecomposition(const std::vector<std::string>& pos, const RenderArgs& a
       if (!m) return InputError(m.error());
       hulls.push_back(*m);
     }
-  RenderScene scene;
-  AddDecomposition(&scene, comps, hulls, Eigen::Isometry3d::Identity(), hull_alpha);
   std::printf("%zu components, %zu hulls\n", comps.size(), hulls.size());
-  return RenderAndWrite(std::move(scene), c);
+  return RenderAndWrite(DecompositionFigureScene(comps, hulls, hull_alpha), c);
 }
 
 int RenderGripper(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
@@ -315,21 +308,21 @@ int RenderGripper(const std::vector<std::string>& pos, const RenderArgs& a, cons
       return Fail(kExitUsage, "bad_value: render gripper: --opening is open, closed or a fraction 0..1, got '" + opening + "'");
     q = q_closed + f * (q_open - q_closed);
   }
-  const GripperVisual visual = BuildGripperVisual(*model);
-  for (const auto& w : visual.warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-  RenderScene scene;
-  // Approach axis pointing down, as when grasping from above.
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-  X_WG.linear() = Eigen::Quaterniond::FromTwoVectors(model->profile.approach_G, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const std::vector<Eigen::Isometry3d> X_WL = GripperLinkPosesInWorld(*model, X_WG, q);
-  AddGripper(&scene, visual, X_WL, a.profile_marks ? 0.35 : 1.0);
-  if (a.profile_marks) AddGripperProfileMarks(&scene, *model, X_WL, X_WG);
+  std::vector<std::string> warnings;
+  RenderScene scene = GripperFigureScene(*model, q, a.profile_marks, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   return RenderAndWrite(std::move(scene), c);
 }
 
-// Adds a planned grasp (gripper at q_grasp, contacts, cones) for an object at X_WO.
-int AddGrasp(RenderScene* scene, const GraspFile& file, long index, const TriangleMesh& object_O,
-             const Eigen::Isometry3d& X_WO, double gripper_alpha, const std::string& gripper_override) {
+// The grasp --index picks from a grasps.json, the gripper that draws it (--gripper, else the
+// file's) and the friction coefficient its cones show (the plan's mu, else the gripper's).
+struct ChosenGrasp {
+  GraspCandidate grasp;
+  std::unique_ptr<GripperModel> gripper;
+  double mu = 0;
+};
+
+int ChooseGrasp(const GraspFile& file, long index, const std::string& gripper_override, ChosenGrasp* out) {
   if (index < 0 || index >= static_cast<long>(file.candidates.size()))
     return Fail(kExitUsage, "render: --index " + std::to_string(index) + " is out of range (the file has " +
                                 std::to_string(file.candidates.size()) + " candidates)");
@@ -339,21 +332,20 @@ int AddGrasp(RenderScene* scene, const GraspFile& file, long index, const Triang
                                                                         : file.info.gripper_name;
   auto model = LoadGripper(gripper_name.empty() ? "parallel_jaw" : gripper_name);
   if (!model) return InputError(model.error());
-  const GripperVisual visual = BuildGripperVisual(*model);
-  for (const auto& w : visual.warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-  const GripperConfiguration q = g.q_grasp.size() == model->num_joints() ? g.q_grasp : OpenConfiguration(*model);
-  AddGripper(scene, visual, GripperLinkPosesInWorld(*model, X_WO * g.X_OG, q), gripper_alpha);
   double mu = model->profile.friction;
   if (file.info.params.contains("quality") && file.info.params["quality"].contains("mu") &&
       file.info.params["quality"]["mu"].is_number() && file.info.params["quality"]["mu"].get<double>() > 0)
     mu = file.info.params["quality"]["mu"].get<double>();
-  double radius = 0;
-  const Eigen::Vector3d c_O = ComputeAabb(object_O).center();
-  for (const auto& v : object_O.vertices) radius = std::max(radius, (v - c_O).norm());
-  AddContacts(scene, g.contacts, X_WO, mu, radius);
   std::printf("grasp %ld (id %d): %zu contacts, mu %.3g, force closure %s, epsilon %.4g\n", index, g.id, g.contacts.size(),
               mu, g.quality.force_closure ? "yes" : "no", g.quality.epsilon);
+  out->grasp = g;
+  out->gripper = std::make_unique<GripperModel>(std::move(*model));
+  out->mu = mu;
   return kExitOk;
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
 }
 
 std::string ResolveNextTo(const std::string& base_file, const std::string& path) {
@@ -366,17 +358,15 @@ int RenderGraspFigure(const std::vector<std::string>& pos, const RenderArgs& a, 
   if (pos.size() != 1) return Fail(kExitUsage, "render grasp: give one grasps.json");
   auto file = ReadGraspFile(pos[0]);
   if (!file) return InputError(file.error());
-  const double alpha = a.gripper_alpha_given ? a.gripper_alpha : 0.45;
+  const double alpha = a.gripper_alpha_given ? a.gripper_alpha : kGraspGripperAlpha;
   LoadOptions load = c.load;
   if (!a.scale_given) load.scale = file->info.object.scale;
-  RenderScene scene;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  std::optional<Scene> planning_scene;
   const std::string mesh_path = !a.mesh.empty() ? a.mesh : ResolveNextTo(pos[0], file->info.object.mesh_path);
   if (!file->info.scene_path.empty()) {
     auto s = LoadScene(ResolveNextTo(pos[0], file->info.scene_path));
     if (s) {
-      X_WO = s->X_WO;
-      AddSceneObstacles(&scene, *s);
+      planning_scene = std::move(*s);
     } else {
       std::fprintf(stderr, "graspcheck: warning: scene %s: %s; drawing the object alone\n", file->info.scene_path.c_str(),
                    s.error().ToString().c_str());
@@ -388,10 +378,12 @@ int RenderGraspFigure(const std::vector<std::string>& pos, const RenderArgs& a, 
   // gives is theirs to choose).
   if (!a.scale_given && a.mesh.empty())
     if (auto st = CheckObjectHash(file->info.object, HashMesh(**mesh), mesh_path); !st) return InputError(st.error());
-  Material om;
-  om.rgba = figure_colors::kObject;
-  AddMesh(&scene, *mesh, X_WO, om);
-  if (int rc = AddGrasp(&scene, *file, a.index, **mesh, X_WO, alpha, a.gripper); rc != kExitOk) return rc;
+  ChosenGrasp chosen;
+  if (int rc = ChooseGrasp(*file, a.index, a.gripper, &chosen); rc != kExitOk) return rc;
+  std::vector<std::string> warnings;
+  RenderScene scene = GraspFigureScene(**mesh, planning_scene ? &*planning_scene : nullptr, *chosen.gripper, chosen.grasp,
+                                       chosen.mu, alpha, &warnings);
+  PrintWarnings(warnings);
   return RenderAndWrite(std::move(scene), c);
 }
 
@@ -403,18 +395,16 @@ int RenderSceneFigure(const std::vector<std::string>& pos, const RenderArgs& a, 
   if (!a.scale_given) load.scale = s->object_scale;
   auto mesh = Load(s->object_path, load);
   if (!mesh) return InputError(mesh.error());
-  RenderScene scene;
-  AddSceneObstacles(&scene, *s);
-  Material om;
-  om.rgba = PaletteColor(0);
-  AddMesh(&scene, *mesh, s->X_WO, om);
+  ChosenGrasp chosen;
   if (!a.grasps.empty()) {
     auto file = ReadGraspFile(a.grasps);
     if (!file) return InputError(file.error());
-    if (int rc = AddGrasp(&scene, *file, a.index, **mesh, s->X_WO, a.gripper_alpha_given ? a.gripper_alpha : 1.0, a.gripper);
-        rc != kExitOk)
-      return rc;
+    if (int rc = ChooseGrasp(*file, a.index, a.gripper, &chosen); rc != kExitOk) return rc;
   }
+  std::vector<std::string> warnings;
+  RenderScene scene = SceneFigureScene(*s, **mesh, chosen.gripper.get(), chosen.gripper ? &chosen.grasp : nullptr, chosen.mu,
+                                       a.gripper_alpha_given ? a.gripper_alpha : 1.0, &warnings);
+  PrintWarnings(warnings);
   std::printf("scene %s: %zu obstacles%s\n", s->name.c_str(), s->obstacles.size(), s->has_table ? ", table" : "");
   return RenderAndWrite(std::move(scene), c);
 }

@@ -444,9 +444,7 @@ py::array_t<uint8_t> PyRender(const std::string& mesh, const std::string& kind, 
       g.X_OG = X_OG;
       scene = GraspFigureScene(object_O, nullptr, model, g, model.profile.friction);
     } else {
-      Material m;
-      m.rgba = figure_colors::kObject;
-      AddMesh(&scene, std::make_shared<TriangleMesh>(std::move(object_O)), Eigen::Isometry3d::Identity(), m);
+      scene = ObjectFigureScene(object_O);
     }
     img = Unwrap(RenderFigure(std::move(scene), fo));
   }
