@@ -15,6 +15,7 @@
 #include "planner/grasp_io.h"
 #include "planner/plan.h"
 #include "planner/scene_io.h"
+#include "tests/validation/dataset_files.h"
 #include "validation/dataset_export.h"
 #include "validation/dataset_grasps.h"
 #include "validation/grasp_frames.h"
@@ -27,6 +28,12 @@ namespace graspcheck {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::IsaacGraspYaml;
+using testing::GraspNetGroup;
+using testing::MultiGripperGraspJson;
+using testing::Num;
+using testing::PosesCsv;
+using testing::WriteText;
 
 constexpr double kPoseTolerance = 1e-12;  // m and rotation entries: the round-trip bound
 const std::string kBox = std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/box.obj";
@@ -39,7 +46,6 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
-void WriteText(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 // Seeded random palm poses: positions within 10 cm, uniform rotations.
 std::vector<Eigen::Isometry3d> RandomPoses(int n, unsigned seed) {
@@ -60,11 +66,6 @@ void ExpectPoseNear(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, cons
   EXPECT_LE((a.matrix() - b.matrix()).cwiseAbs().maxCoeff(), kPoseTolerance) << what;
 }
 
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 TEST(Npy, RoundTripsShapesAndValuesBitForBit) {
   const fs::path d = TempDir("npy");
@@ -200,17 +201,8 @@ TEST(DatasetGrasps, AcronymHdf5RoundTripsPosesLabelsAndObject) {
 TEST(DatasetGrasps, IsaacGraspYamlRoundTripsPosesAndConfidence) {
   const fs::path d = TempDir("isaac");
   const auto X = RandomPoses(4, 2);
-  std::string y = "format: isaac_grasp\nformat_version: 1.0\nobject_frame: /World/box\ngripper_frame: /World/palm\n"
-                  "object_file: box.obj\nobject_scale: 0.001\ngrasps:\n";
-  const double conf[4] = {1.0, 0.0, 0.5, 0.25};
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Quaterniond q(X[k].linear());
-    const auto& t = X[k].translation();
-    y += "  grasp_" + std::to_string(k) + ":\n    confidence: " + Num(conf[k]) + "\n    position: [" + Num(t.x()) + ", " +
-         Num(t.y()) + ", " + Num(t.z()) + "]\n    orientation: {w: " + Num(q.w()) + ", xyz: [" + Num(q.x()) + ", " +
-         Num(q.y()) + ", " + Num(q.z()) + "]}\n    cspace_position:\n      left_finger_joint: 0.01\n";
-  }
-  WriteText(d / "g.yaml", y);
+  const std::vector<double> conf = {1.0, 0.0, 0.5, 0.25};
+  WriteText(d / "g.yaml", IsaacGraspYaml(X, conf, "box.obj", 0.001));
   auto r = ReadDatasetGrasps((d / "g.yaml").string());
   ASSERT_TRUE(r.ok()) << r.error().ToString();
   EXPECT_EQ(r->format, "isaac_grasp");
@@ -232,17 +224,13 @@ TEST(DatasetGrasps, IsaacGraspYamlRoundTripsPosesAndConfidence) {
 TEST(DatasetGrasps, GraspNetGroupNpyAndNpzRoundTrip) {
   const fs::path d = TempDir("graspnet");
   const auto X = RandomPoses(5, 3);
-  NpyArray a;
-  a.shape = {5, 17};
+  std::vector<double> score, width, depth;
   for (int k = 0; k < 5; ++k) {
-    const double score = 0.1 * (k + 1), width = 0.02 + 0.01 * k, height = 0.02, depth = 0.01 * (k % 4 + 1);
-    std::vector<double> row = {score, width, height, depth};
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) row.push_back(X[k].linear()(r, c));
-    for (int i = 0; i < 3; ++i) row.push_back(X[k].translation()[i]);
-    row.push_back(7);  // object id
-    a.data.insert(a.data.end(), row.begin(), row.end());
+    score.push_back(0.1 * (k + 1));
+    width.push_back(0.02 + 0.01 * k);
+    depth.push_back(0.01 * (k % 4 + 1));
   }
+  const NpyArray a = GraspNetGroup(X, score, width, depth);
   ASSERT_TRUE(WriteNpy((d / "g.npy").string(), a).ok());
   ASSERT_TRUE(WriteNpz((d / "g.npz").string(), {{"grasp_group", a}}).ok());
   for (const char* file : {"g.npy", "g.npz"}) {
@@ -254,9 +242,11 @@ TEST(DatasetGrasps, GraspNetGroupNpyAndNpzRoundTrip) {
     ASSERT_EQ(r->X_OA.size(), 5u);
     for (int k = 0; k < 5; ++k) {
       const double* row = a.data.data() + 17 * k;
-      Eigen::Isometry3d expect = X[k];
-      expect.translation() += row[3] * X[k].linear().col(0);  // the origin moves to the fingertips
-      ExpectPoseNear(r->X_OA[k], expect, std::string(file) + " grasp " + std::to_string(k));
+      // The file's translation is depth behind X_OA's origin (GraspGroup's centre): the reader
+      // moves it forward to the fingertips.
+      EXPECT_LE((Eigen::Vector3d(row[13], row[14], row[15]) + row[3] * X[k].linear().col(0) - X[k].translation()).norm(),
+                kPoseTolerance);
+      ExpectPoseNear(r->X_OA[k], X[k], std::string(file) + " grasp " + std::to_string(k));
       EXPECT_EQ(r->label[k], row[0]);
       EXPECT_EQ(r->width[k], row[1]);
     }
@@ -281,14 +271,9 @@ TEST(DatasetGrasps, PosesNpyAndCsvRoundTrip) {
   EXPECT_EQ(r->format, "poses");
   ASSERT_EQ(r->X_OA.size(), 6u);
   for (int k = 0; k < 6; ++k) EXPECT_EQ(r->X_OA[k].matrix(), e.X_OG[k].matrix()) << "npy pose " << k << " bit for bit";
-  std::string csv = "# palm poses\n";
-  for (int i = 0; i < 16; ++i) csv += "m" + std::to_string(i / 4) + std::to_string(i % 4) + ",";
-  csv += "label\n";
-  for (int k = 0; k < 6; ++k) {
-    for (int i = 0; i < 16; ++i) csv += Num(e.X_OG[k].matrix()(i / 4, i % 4)) + ",";
-    csv += (k == 2 ? std::string() : std::to_string(k % 2)) + "\n";
-  }
-  WriteText(d / "p.csv", csv);
+  std::vector<double> labels;
+  for (int k = 0; k < 6; ++k) labels.push_back(k == 2 ? std::nan("") : k % 2);
+  WriteText(d / "p.csv", PosesCsv(e.X_OG, labels));
   EXPECT_EQ(DetectDatasetFormat((d / "p.csv").string()), "poses");
   auto c = ReadDatasetGrasps((d / "p.csv").string());
   ASSERT_TRUE(c.ok()) << c.error().ToString();
@@ -306,12 +291,7 @@ TEST(DatasetGrasps, PosesNpyAndCsvRoundTrip) {
 TEST(DatasetGrasps, MultiGripperGraspJsonRoundTripsResultAndFallTime) {
   const fs::path d = TempDir("mgg");
   const auto X = RandomPoses(3, 5);
-  nlohmann::json j = {{"gripper", "franka_panda"}, {"object_ID", "box"}, {"pose", nlohmann::json::array()},
-                      {"result", {1, 0, 1}}, {"result_time", {3.0, 0.42, 3.0}}};
-  for (const auto& x : X) {
-    const Eigen::Quaterniond q(x.linear());
-    j["pose"].push_back({x.translation().x(), x.translation().y(), x.translation().z(), q.w(), q.x(), q.y(), q.z()});
-  }
+  nlohmann::json j = MultiGripperGraspJson("franka_panda", X, {1, 0, 1}, {3.0, 0.42, 3.0});
   WriteText(d / "g.json", j.dump());
   EXPECT_EQ(DetectDatasetFormat((d / "g.json").string()), "multigrippergrasp");
   auto r = ReadDatasetGrasps((d / "g.json").string());
