@@ -293,4 +293,25 @@ std::string PresetAgreementHtml(const nlohmann::json& a) {
   return h.str();
 }
 
+std::string DatasetAgreementHtml(const nlohmann::json& a) {
+  if (!a.is_object() || !a.contains("confusion")) return "";
+  const auto& c = a.at("confusion");
+  const std::string label = a.value("label_name", "");
+  const std::string name = label.empty() ? std::string("label") : label;
+  std::ostringstream h;
+  h << "<h2 id=\"dataset\">Dataset labels against graspcheck <a class=\"top\" href=\"#contents\">&uarr;</a></h2>\n"
+    << "<p>The imported grasps' own label (<code>" << name << "</code> &ge; " << Fmt(a.value("threshold", 0.5))
+    << " is the dataset's success; docs/datasets.md) against graspcheck's held in every protocol, on the "
+    << a.value("n", 0) << " trials that count.</p>\n"
+    << "<table><tr><th></th><th>held</th><th>failed</th></tr>\n"
+    << "<tr><td>dataset: success</td><td>" << c.value("label_success_held", 0) << "</td><td>"
+    << c.value("label_success_failed", 0) << "</td></tr>\n"
+    << "<tr><td>dataset: failure</td><td>" << c.value("label_failure_held", 0) << "</td><td>"
+    << c.value("label_failure_failed", 0) << "</td></tr></table>\n"
+    << "<p>Raw agreement " << FmtInterval(a.value("raw", nlohmann::json())) << "; Cohen's &kappa; "
+    << FmtInterval(a.value("kappa", nlohmann::json()))
+    << " (95 % bootstrap intervals). &kappa; 0 is chance agreement, 1 perfect.</p>\n";
+  return h.str();
+}
+
 }  // namespace graspcheck

@@ -54,4 +54,8 @@ AgreementParams PresetAgreementParams(const Suite& suite);
 // The report's section (HTML) for PresetAgreement's JSON; "" when it is empty.
 std::string PresetAgreementHtml(const nlohmann::json& analysis);
 
+// The report's section (HTML, id "dataset") for DatasetAgreement's JSON: the confusion matrix,
+// raw agreement and kappa with their intervals; "" when it is empty.
+std::string DatasetAgreementHtml(const nlohmann::json& agreement);
+
 }  // namespace graspcheck

@@ -200,6 +200,10 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
       {"reproduce", "Reproduce"}};
   // The presets' section (PresetAgreementHtml, id "presets") only when trials carry presets.
   if (!presets.empty()) sections.insert(sections.begin() + 5, {"presets", "Protocol presets"});
+  // The dataset labels' section (DatasetAgreementHtml, id "dataset") only for imported grasps.
+  const nlohmann::json dataset = DatasetAgreement(r.trials, PresetAgreementParams(r.suite));
+  if (!dataset.empty())
+    sections.insert(sections.begin() + 5 + (presets.empty() ? 0 : 1), {"dataset", "Dataset labels against graspcheck"});
   auto heading = [&](const std::string& id) {
     for (const auto& [sid, title] : sections)
       if (id == sid)
@@ -296,6 +300,7 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
   if (a.per_gripper.empty()) h << "<p class=\"note\">No counted trials.</p>\n";
 
   h << PresetAgreementHtml(presets);
+  h << DatasetAgreementHtml(dataset);
 
   // Per object.
   h << heading("per-object");
@@ -377,8 +382,9 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
     << Fmt(busy > 0 ? 100 * tm.sim_seconds / busy : 0, 1) << " %, rendering "
     << Fmt(busy > 0 ? 100 * tm.render_seconds / busy : 0, 1) << " %.</p>\n";
   h << heading("reproduce") << "<p>graspcheck " << Version() << ", suite seed " << r.suite.seed
-    << ". summary.json records the suite, parameters and input hashes; trials.csv holds every trial; plots/ holds "
-       "every plot as SVG and PDF at single- and double-column width, with its data as CSV.</p>\n";
+    << ". summary.json (validate: validate.json) records the suite, parameters and input hashes; trials.csv holds "
+       "every trial; plots/ (run) holds every plot as SVG and PDF at single- and double-column width, with its data "
+       "as CSV.</p>\n";
   h << "</body></html>\n";
   return h.str();
 }

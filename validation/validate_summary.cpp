@@ -46,4 +46,26 @@ nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJ
   return j;
 }
 
+RunResults ValidationRunResults(const ValidationJob& job, const ValidateSummary& sum, int jobs) {
+  RunResults r;
+  const AgreementParams stats;
+  r.suite.name = "validate " + job.object.name;
+  r.suite.protocols = job.protocols;
+  r.suite.seed = stats.seed;
+  r.suite.bootstrap_samples = stats.bootstrap_samples;
+  r.suite.reliability_bins = stats.reliability_bins;
+  UnitResult u;
+  u.object = job.object.name;
+  u.gripper = job.gripper ? job.gripper->profile.name : "";
+  u.key = u.object + "__" + u.gripper;
+  u.planned_trials = static_cast<int>(sum.records.size());
+  for (const auto& t : sum.records) u.sim_seconds += t.wall_time;
+  r.units = {u};
+  r.trials = sum.records;
+  r.timing.wall_seconds = sum.seconds;
+  r.timing.sim_seconds = u.sim_seconds;
+  r.timing.jobs = jobs;
+  return r;
+}
+
 }  // namespace graspcheck

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/trial.h"
+#include "validation/results.h"
 #include "validation/validate_run.h"
 
 namespace graspcheck {
@@ -23,5 +24,10 @@ OutcomeCounts CountOutcomes(const std::vector<TrialRecord>& records);
 // The validate.json document.
 nlohmann::json ValidateSummaryJson(const ValidationInputs& inputs, const ValidationJob& job, const ValidateSummary& sum,
                                    const OutcomeCounts& counts, int jobs, const std::vector<std::string>& notes);
+
+// validate's trials as the results of a suite of one unit (the job's object and gripper and
+// protocols, the statistics' defaults: AgreementParams' seed and samples, as validate.json's
+// dataset_agreement uses), for report.html.
+RunResults ValidationRunResults(const ValidationJob& job, const ValidateSummary& sum, int jobs);
 
 }  // namespace graspcheck

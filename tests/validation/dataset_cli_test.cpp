@@ -87,6 +87,9 @@ TEST(DatasetCli, ExportedVerdictsComeBackAsTheDatasetsLabels) {
     for (const char* k : {"q_OG_w", "q_OG_x", "q_OG_y", "q_OG_z"}) dot += std::stod(row.at(k)) * std::stod(planned_csv[r].at(k));
     EXPECT_NEAR(std::abs(dot), 1.0, 1e-12) << r;
   }
+  // report.html: the dataset labels' section for the imported grasps only.
+  EXPECT_NE(ReadText(d / "v2" / "report.html").find("<h2 id=\"dataset\">"), std::string::npos);
+  EXPECT_EQ(ReadText(d / "v1" / "report.html").find("<h2 id=\"dataset\">"), std::string::npos);
   CliRun n = Tool("export " + dir + "/plan/grasps.json --format npy --out " + dir + "/g.npy");
   ASSERT_EQ(n.code, 0) << n.out;
   EXPECT_TRUE(fs::exists(d / "g_labels.csv"));

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/validation/synthetic_pipeline.h"
+#include "validation/trial_verdict.h"
 
 namespace graspcheck {
 namespace {
@@ -72,6 +73,54 @@ TEST(ReportHtml, SelfContainedAndNamesTheWinner) {
     EXPECT_TRUE(fs::exists(fs::path(dir) / s)) << s;
   }
   if (!std::getenv("GRASPCHECK_KEEP_TEST_OUTPUT")) fs::remove_all(dir);  // keep it to look at the page
+}
+
+// Imported grasps: the dataset's labels against graspcheck's verdicts (DatasetAgreement, as
+// validate.json has it) get their own section, listed in the contents; without labels, none.
+TEST(ReportHtml, ShowsTheDatasetLabelsConfusionMatrixAndKappa) {
+  RunResults r;
+  r.suite.name = "validate box";
+  r.suite.protocols = {"close"};
+  UnitResult u;
+  u.object = "box";
+  u.gripper = "parallel_jaw";
+  r.units = {u};
+  int c[2][2] = {{0, 0}, {0, 0}};  // [label][held]
+  for (int k = 0; k < 20; ++k) {
+    TrialRecord t;
+    t.object = "box";
+    t.gripper = "parallel_jaw";
+    t.grasp_id = k;
+    ProtocolResult p;
+    p.protocol = "close";
+    t.held_all = k % 3 != 0;
+    p.outcome = t.held_all ? Outcome::kHeld : Outcome::kSlipped;
+    t.protocols = {p};
+    t.metrics = {{"epsilon", 0.01 * k}};
+    const bool label = k < 14 ? t.held_all : !t.held_all;  // 6 of 20 disagree
+    t.dataset = {{"format", "acronym"}, {"label_name", "object_in_gripper"}, {"label", label ? 1.0 : 0.0}};
+    ++c[label][t.held_all];
+    r.trials.push_back(t);
+  }
+  const std::string dir = FreshDir("report_dataset");
+  const std::string html = ReportHtml(r, AnalyzeRun(r), dir);
+  EXPECT_NE(html.find("<a href=\"#dataset\">Dataset labels against graspcheck</a>"), std::string::npos);
+  EXPECT_NE(html.find("<h2 id=\"dataset\">"), std::string::npos);
+  EXPECT_NE(html.find("<code>object_in_gripper</code>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>dataset: success</td><td>" + std::to_string(c[1][1]) + "</td><td>" +
+                      std::to_string(c[1][0]) + "</td></tr>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<tr><td>dataset: failure</td><td>" + std::to_string(c[0][1]) + "</td><td>" +
+                      std::to_string(c[0][0]) + "</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("Raw agreement 0.70 ["), std::string::npos);  // 14 of 20
+  EXPECT_NE(html.find("Cohen's &kappa; "), std::string::npos);
+  for (auto& t : r.trials) t.dataset = nlohmann::json::object();
+  const std::string plain = ReportHtml(r, AnalyzeRun(r), dir);
+  EXPECT_EQ(plain.find("id=\"dataset\""), std::string::npos);
+  EXPECT_EQ(plain.find("#dataset"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 TEST(ReportHtml, LoadsInHeadlessChromiumWithoutConsoleErrors) {

@@ -13,6 +13,7 @@
 #include "validation/cli/parse.h"
 #include "planner/gripper.h"
 #include "validation/preset_files.h"
+#include "validation/report_html.h"
 #include "validation/trial_verdict.h"
 #include "validation/trials_csv.h"
 #include "validation/validate_run.h"
@@ -31,8 +32,8 @@ constexpr const char* kAbout =
     ".json; docs/datasets.md) whose labels are kept beside the verdicts. Imported grasps are scored by\n"
     "closing the gripper at their poses (metrics null, with the reason, where closing touches nothing).\n"
     "Default grasps: every candidate that passed the planner's geometric filters (--all: every candidate).\n"
-    "At the end DIR/trials.csv holds the same trials as a tidy table (docs/trials.md) and DIR/validate.json\n"
-    "the summary.";
+    "At the end DIR/trials.csv holds the same trials as a tidy table (docs/trials.md), DIR/validate.json the\n"
+    "summary and DIR/report.html the page for a person (with the dataset labels' agreement for imported grasps).";
 
 // The protocols as the help lists them, from the registry (sim/protocol_registry.h).
 std::string ProtocolNames() {
@@ -155,6 +156,11 @@ int RunValidate(const std::vector<std::string>& argv) {
     return Fail(kExitIoError, st.error().ToString());
   if (auto st = WriteFileAtomic((std::filesystem::path(out) / "trials.csv").string(),
                                 TrialsCsv(sum->records, MetricNames(sum->records)));
+      !st.ok())
+    return Fail(kExitIoError, st.error().ToString());
+  const RunResults results = ValidationRunResults(*job, *sum, jobs);
+  if (auto st = WriteFileAtomic((std::filesystem::path(out) / "report.html").string(),
+                                ReportHtml(results, AnalyzeRun(results, jobs), out));
       !st.ok())
     return Fail(kExitIoError, st.error().ToString());
   std::printf("validate: %s with %s: %zu trials (%d run, %d resumed, %d errors, %d unstable) in %.2f s, %.1f trials/s\n",
