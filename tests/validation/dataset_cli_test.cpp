@@ -93,6 +93,15 @@ TEST(DatasetCli, ExportedVerdictsComeBackAsTheDatasetsLabels) {
   CliRun n = Tool("export " + dir + "/plan/grasps.json --format npy --out " + dir + "/g.npy");
   ASSERT_EQ(n.code, 0) << n.out;
   EXPECT_TRUE(fs::exists(d / "g_labels.csv"));
+  // render grasp reads a dataset's file as validate does (the .h5 names its object and gripper;
+  // the .npy needs --mesh), and a grasp index beyond the file is a usage error.
+  CliRun r1 = Tool("render grasp " + dir + "/g.h5 --index 1 --width 160 --height 120 -o " + dir + "/g_h5.png");
+  EXPECT_EQ(r1.code, 0) << r1.out;
+  EXPECT_TRUE(fs::exists(d / "g_h5.png"));
+  CliRun r2 = Tool("render grasp " + dir + "/g.npy --mesh " + kBox + " --width 160 --height 120 -o " + dir + "/g_npy.png");
+  EXPECT_EQ(r2.code, 0) << r2.out;
+  EXPECT_TRUE(fs::exists(d / "g_npy.png"));
+  EXPECT_EQ(Tool("render grasp " + dir + "/g.h5 --index 4000 -o " + dir + "/g_bad.png").code, 2);
   EXPECT_EQ(Tool("export " + dir + "/plan/grasps.json --format xml --out " + dir + "/g.xml").code, 2);
   EXPECT_EQ(Tool("validate " + dir + "/g.npy --format nonsense --object " + kBox + " --out " + dir + "/v3").code, 2);
   EXPECT_EQ(Tool("validate " + dir + "/g.npy --frame nonsense --object " + kBox + " --out " + dir + "/v3").code, 2);

@@ -34,6 +34,8 @@
 #include "validation/cli/parse.h"
 #include "validation/trial_verdict.h"
 #include "validation/trials_jsonl.h"
+#include "validation/dataset_grasps.h"
+#include "validation/validate_run.h"
 
 namespace graspcheck::cli {
 namespace {
@@ -48,9 +50,12 @@ kinds:
   decomposition DIR|MESH    decompose's output folder (or a mesh, decomposed here with
                             [--lambda L] [--max-parts K]): components in colours, hulls as
                             translucent shells [--no-hulls] [--hull-alpha A]
-  grasp GRASPS.json         one planned grasp: object, gripper at its grasp configuration,
+  grasp GRASPS              one grasp: object, gripper at its grasp configuration,
                             contacts with friction cones (half-angle atan mu) and inward
-                            normals [--index I (file order, 0 = best)] [--gripper-alpha A]
+                            normals [--index I (file order, 0 = best)] [--gripper-alpha A].
+                            GRASPS: a grasps.json, another planner's JSON/CSV or a dataset's file
+                            (docs/datasets.md; --mesh MESH and --gripper G where it names none),
+                            scored by closing as validate scores it
   scene SCENE.json          a scene: table, obstacles, object [--grasps GRASPS.json --index I]
   gripper [NAME|PROFILE]    a gripper (default parallel_jaw) at --opening open|closed|F (0..1)
   sheet DIR|TRIALS.jsonl    contact sheet of the trials' snapshots, ordered by predicted epsilon;
@@ -354,11 +359,37 @@ std::string ResolveNextTo(const std::string& base_file, const std::string& path)
   return fs::exists(p) ? p.string() : path;
 }
 
+// Another planner's grasps (docs/grasps_format.md) or a dataset's file (docs/datasets.md), read
+// and scored by closing as validate reads them (MakeValidationJob), drawn like a planned grasp.
+int RenderImportedGrasp(const std::string& path, const RenderArgs& a, const Common& c, double alpha) {
+  ValidationInputs in;
+  in.grasps_path = path;
+  in.object_path = a.mesh;
+  if (a.scale_given) in.object_scale = c.load.scale;
+  in.gripper = a.gripper;
+  in.collision = "hull";  // the figure needs no decomposition
+  in.max_grasps = a.index + 1;
+  std::vector<std::string> notes;
+  auto job = MakeValidationJob(in, SimParams{}, &notes);
+  if (!job) return InputError(job.error());
+  if (a.index >= static_cast<int>(job->grasps.size()))
+    return Fail(kExitUsage, "render: --index " + std::to_string(a.index) + " is out of range (the file has " +
+                                std::to_string(job->grasps.size()) + " grasps)");
+  std::vector<std::string> warnings;
+  RenderScene scene = GraspFigureScene(job->object_O, nullptr, *job->gripper, job->grasps[a.index],
+                                       job->gripper->profile.friction, alpha, &warnings);
+  PrintWarnings(warnings);
+  return RenderAndWrite(std::move(scene), c);
+}
+
 int RenderGraspFigure(const std::vector<std::string>& pos, const RenderArgs& a, const Common& c) {
-  if (pos.size() != 1) return Fail(kExitUsage, "render grasp: give one grasps.json");
-  auto file = ReadGraspFile(pos[0]);
-  if (!file) return InputError(file.error());
+  if (pos.size() != 1) return Fail(kExitUsage, "render grasp: give one grasps file");
   const double alpha = a.gripper_alpha_given ? a.gripper_alpha : kGraspGripperAlpha;
+  const std::string ext = fs::path(pos[0]).extension().string();
+  if (!DetectDatasetFormat(pos[0]).empty() || ext == ".csv") return RenderImportedGrasp(pos[0], a, c, alpha);
+  auto file = ReadGraspFile(pos[0]);
+  if (!file && ext == ".json" && !a.mesh.empty()) return RenderImportedGrasp(pos[0], a, c, alpha);  // other planners' JSON
+  if (!file) return InputError(file.error());
   LoadOptions load = c.load;
   if (!a.scale_given) load.scale = file->info.object.scale;
   std::optional<Scene> planning_scene;
