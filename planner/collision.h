@@ -45,6 +45,10 @@ RayHit RayCast(const MeshBvh& bvh, const Eigen::Vector3d& origin_M, const Eigen:
 // Whether a point is strictly inside a closed mesh (majority of three parity rays).
 bool PointInside(const MeshBvh& bvh, const Eigen::Vector3d& p_M);
 
+// The point of triangle abc closest to p.
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c);
+
 // Exact minimum distance between two triangles (0 when they intersect).
 double TriangleTriangleDistance(const Eigen::Vector3d a[3], const Eigen::Vector3d b[3]);
 

@@ -62,6 +62,14 @@ constexpr double kSeparationGap = 1e-6;  // m, far above rounding of the project
 class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
  public:
   using btConvexConvexAlgorithm::btConvexConvexAlgorithm;
+  ~PretestedHullAlgorithm() override {
+    if (manifold_) m_dispatcher->releaseManifold(manifold_);
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    btConvexConvexAlgorithm::getAllContactManifolds(manifolds);
+    if (manifold_) manifolds.push_back(manifold_);
+  }
 
   void processCollision(const btCollisionObjectWrapper* a, const btCollisionObjectWrapper* b,
                         const btDispatcherInfo& info, btManifoldResult* out) override {
@@ -73,7 +81,14 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
       if (own.size() == 1) own[0]->clearManifold();
       return;
     }
-    // Only for a pair whose own manifold exists (a new one is created by the base, in order).
+    // The pair's first call: the manifold is created here, as the base would create it at this
+    // point (same dispatcher call, same bodies, so the same order of manifolds), so that even
+    // the first call runs the pruned search and not Bullet's test of every edge pair.
+    if (own.size() == 0 && prune_edge_pairs && info.m_enableSatConvex && Graphed(a) && Graphed(b)) {
+      manifold_ = m_dispatcher->getNewManifold(a->getCollisionObject(), b->getCollisionObject());
+      own.push_back(manifold_);
+    }
+    // Only for a pair whose own manifold exists.
     if (own.size() == 1 && Separated(a, b)) {
       out->setPersistentManifold(own[0]);
       out->refreshContactPoints();
@@ -87,6 +102,14 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
 
  private:
   btVertexArray face_b_W_, clipped_W_;  // clipping scratch
+  btPersistentManifold* manifold_ = nullptr;  // created by processCollision (pruned path), released here
+  SatHints hints_;                            // the pair's separating-axis hints, from call to call
+
+  static bool Graphed(const btCollisionObjectWrapper* w) {
+    const auto* g = static_cast<const HullEdgeGraph*>(w->getCollisionShape()->getUserPointer());
+    return g && g->valid &&
+           static_cast<const btPolyhedralConvexShape*>(w->getCollisionShape())->getConvexPolyhedron() != nullptr;
+  }
 
   // Bullet's polyhedral path (findSeparatingAxis, then clipHullAgainstHull into the pair's own
   // manifold) with the separating-axis search of sim/hull_sat.h, which returns Bullet's axis
@@ -102,7 +125,7 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
     if (!pa || !pb) return false;
     out->setPersistentManifold(manifold);
     btVector3 n_W;
-    if (FindLeastOverlapAxis(*pa, *ga, a->getWorldTransform(), *pb, *gb, b->getWorldTransform(), &n_W, *out)) {
+    if (FindLeastOverlapAxis(*pa, *ga, a->getWorldTransform(), *pb, *gb, b->getWorldTransform(), &n_W, *out, &hints_)) {
       const btScalar threshold = manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
       face_b_W_.resize(0);
       btPolyhedralContactClipping::clipHullAgainstHull(n_W, *pa, *pb, a->getWorldTransform(), b->getWorldTransform(),

@@ -54,11 +54,27 @@ struct Candidate {
 // projected. The bound holds exactly; kFloorSlack keeps rounding of the projections out of it.
 constexpr btScalar kFloorSlack = 1e-9;  // m
 
+// Vertices whose projections bound the two overlaps of an axis from below (-1: none):
+// d0 = max_A - min_B >= a_hi.n - b_lo.n and d1 = max_B - min_A >= b_hi.n - a_lo.n, computed as
+// Project computes them, so the bounds hold in floating point as they do exactly.
+struct Witnesses {
+  int a_hi = -1, a_lo = -1, b_hi = -1, b_lo = -1;
+};
+
+// `floor` bounds the smaller overlap (d1, n pointing from B's centre to A's) from below and
+// `floor_far` the other (d0), both from the inner balls. An axis whose bounded overlap is not
+// below the best overlap so far can neither separate the hulls nor improve on it: it is not
+// projected (*projected false). Else the extreme vertices of the projection go to *seen.
 bool TestAxis(const std::vector<btVector3>& a_W, const std::vector<btVector3>& b_W, const btVector3& n,
-              btScalar floor, Candidate* best, bool* improved) {
+              btScalar floor, btScalar floor_far, const Witnesses& w, Candidate* best, bool* improved,
+              Witnesses* seen = nullptr) {
   *improved = false;
-  if (floor > best->depth + kFloorSlack) return true;
+  btScalar lb0 = floor_far - kFloorSlack, lb1 = floor - kFloorSlack;
+  if (w.a_hi >= 0 && w.b_lo >= 0) lb0 = std::max(lb0, a_W[w.a_hi].dot(n) - b_W[w.b_lo].dot(n));
+  if (w.b_hi >= 0 && w.a_lo >= 0) lb1 = std::max(lb1, b_W[w.b_hi].dot(n) - a_W[w.a_lo].dot(n));
+  if (std::min(lb0, lb1) >= best->depth) return true;
   const Extent ea = Project(a_W, n), eb = Project(b_W, n);
+  if (seen) *seen = Witnesses{ea.at_hi, ea.at_lo, eb.at_hi, eb.at_lo};
   if (ea.hi < eb.lo || eb.hi < ea.lo) return false;
   const btScalar d0 = ea.hi - eb.lo, d1 = eb.hi - ea.lo;
   const btScalar depth = d0 < d1 ? d0 : d1;
@@ -74,16 +90,14 @@ bool TestAxis(const std::vector<btVector3>& a_W, const std::vector<btVector3>& b
 
 // Whether the arc a->b of one hull's edge and the arc c->d of the other's (its face normals
 // negated) cross on the unit sphere: then the edge pair spans a face of the Minkowski difference.
-// b_x_a and d_x_c are the arcs' plane normals.
+// Given b_x_a and d_x_c, the arcs' plane normals: cba = c.b_x_a, dba = d.b_x_a, adc = a.d_x_c,
+// bdc = b.d_x_c (the test is symmetric in the two arcs).
 // Arcs that nearly touch count as crossing: the test decides which axes are measured, never the
 // measure, so slack costs a few extra axes and keeps the axes of nearly flat edges (faces a few
 // microradians apart) whose crossing rounding could hide.
 constexpr btScalar kArcSlack = 1e-9;
 
-bool ArcsCross(const btVector3& a, const btVector3& b, const btVector3& b_x_a, const btVector3& c, const btVector3& d,
-               const btVector3& d_x_c) {
-  const btScalar cba = c.dot(b_x_a), dba = d.dot(b_x_a);
-  const btScalar adc = a.dot(d_x_c), bdc = b.dot(d_x_c);
+bool ArcsCross(btScalar cba, btScalar dba, btScalar adc, btScalar bdc) {
   return cba * dba < kArcSlack && adc * bdc < kArcSlack && cba * bdc > -kArcSlack;
 }
 
@@ -136,7 +150,8 @@ HullEdgeGraph BuildHullEdgeGraph(const btConvexPolyhedron& poly) {
     bool mapped = false;
     for (int k = 0; k < poly.m_uniqueEdges.size(); ++k)
       if (NearlyZero(g.axes[k] - dir) || NearlyZero(g.axes[k] + dir)) {
-        g.edges.push_back({f0, f1, k});
+        g.edges.push_back({f0, f1, k, hull.original_vertex_index[hull.edges[i].getSourceVertex()],
+                           UnitOrZero(g.face_normals[f1].cross(g.face_normals[f0]))});
         mapped = true;
       }
     (void)mapped;  // an exact edge Bullet lacks: Bullet does not test it, nor do we
@@ -156,15 +171,44 @@ HullEdgeGraph BuildHullEdgeGraph(const btConvexPolyhedron& poly) {
     inner = std::min(inner, -(n.dot(poly.m_localCenter) + face.m_plane[3]) / std::max(btScalar(1e-300), n.length()));
   }
   g.inner_radius = poly.m_faces.size() > 0 && inner > 0 ? inner : 0.0;
+  for (int f = 0; f < poly.m_faces.size(); ++f) {
+    const btVector3 nf(poly.m_faces[f].m_plane[0], poly.m_faces[f].m_plane[1], poly.m_faces[f].m_plane[2]);
+    int hi = 0, lo = 0;
+    for (int i = 1; i < n; ++i) {
+      const btScalar d = poly.m_vertices[i].dot(nf);
+      if (d > poly.m_vertices[hi].dot(nf)) hi = i;
+      if (d < poly.m_vertices[lo].dot(nf)) lo = i;
+    }
+    g.face_hi.push_back(hi);
+    g.face_lo.push_back(lo);
+  }
   g.valid = true;
   return g;
 }
 
 bool FindLeastOverlapAxis(const btConvexPolyhedron& a, const HullEdgeGraph& ga, const btTransform& X_WA,
                           const btConvexPolyhedron& b, const HullEdgeGraph& gb, const btTransform& X_WB,
-                          btVector3* n_W, btDiscreteCollisionDetectorInterface::Result& result) {
-  thread_local std::vector<btVector3> a_W, b_W, na_W, nb_W, eb_planes;
-  thread_local std::vector<std::pair<int, int>> pairs;
+                          btVector3* n_W, btDiscreteCollisionDetectorInterface::Result& result, SatHints* hints) {
+  struct AxisPair {
+    int ia, ib, va, vb;  // axis indices, and one end of an edge of A and of B standing for them (-1: none)
+    bool operator<(const AxisPair& o) const { return ia != o.ia ? ia < o.ia : ib < o.ib; }
+  };
+  thread_local std::vector<btVector3> a_W, b_W, turned, small_arcs, signed_normals;
+  thread_local std::vector<btScalar> normal_x_small, turned_x_big;
+  thread_local std::vector<AxisPair> pairs;
+  thread_local SatHints no_hints;
+  SatHints& h = hints ? *hints : no_hints;
+  if (!hints) h = SatHints{};
+  h.b_hi.resize(a.m_faces.size(), 0);
+  h.b_lo.resize(a.m_faces.size(), 0);
+  h.a_hi.resize(b.m_faces.size(), 0);
+  h.a_lo.resize(b.m_faces.size(), 0);
+  for (std::vector<int>* v : {&h.b_hi, &h.b_lo})
+    for (int& i : *v) i = i < b.m_vertices.size() ? i : 0;
+  for (std::vector<int>* v : {&h.a_hi, &h.a_lo})
+    for (int& i : *v) i = i < a.m_vertices.size() ? i : 0;
+  const bool own_extremes_a = static_cast<int>(ga.face_hi.size()) == a.m_faces.size();
+  const bool own_extremes_b = static_cast<int>(gb.face_hi.size()) == b.m_faces.size();
   a_W.resize(a.m_vertices.size());
   b_W.resize(b.m_vertices.size());
   for (int i = 0; i < a.m_vertices.size(); ++i) a_W[i] = X_WA * a.m_vertices[i];
@@ -172,49 +216,102 @@ bool FindLeastOverlapAxis(const btConvexPolyhedron& a, const HullEdgeGraph& ga, 
   const btVector3 centres_W = X_WA * a.m_localCenter - X_WB * b.m_localCenter;  // B towards A
   Candidate best;
   bool improved = false;
-  auto oriented = [&](btVector3 n) { return centres_W.dot(n) < 0 ? n * btScalar(-1) : n; };
   const btScalar inner = ga.inner_radius + gb.inner_radius;
   auto floor = [&](const btVector3& n) { return inner - std::fabs(centres_W.dot(n)) / n.length(); };
-  // Face normals of A, then of B: every one, as Bullet tests them.
+  auto floor_far = [&](const btVector3& n) { return inner + std::fabs(centres_W.dot(n)) / n.length(); };
+  // Face normals of A, then of B: every one, as Bullet tests them. A face's own extremes and the
+  // other hull's hinted ones (kept along the unflipped normal) are the witnesses.
   for (int i = 0; i < a.m_faces.size(); ++i) {
-    const btVector3 n = oriented(X_WA.getBasis() * btVector3(a.m_faces[i].m_plane[0], a.m_faces[i].m_plane[1], a.m_faces[i].m_plane[2]));
-    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
+    btVector3 n = X_WA.getBasis() * btVector3(a.m_faces[i].m_plane[0], a.m_faces[i].m_plane[1], a.m_faces[i].m_plane[2]);
+    const bool flip = centres_W.dot(n) < 0;
+    if (flip) n *= btScalar(-1);
+    Witnesses w{-1, -1, flip ? h.b_lo[i] : h.b_hi[i], flip ? h.b_hi[i] : h.b_lo[i]};
+    if (own_extremes_a) {
+      w.a_hi = flip ? ga.face_lo[i] : ga.face_hi[i];
+      w.a_lo = flip ? ga.face_hi[i] : ga.face_lo[i];
+    }
+    Witnesses seen;
+    if (!TestAxis(a_W, b_W, n, floor(n), floor_far(n), w, &best, &improved, &seen)) return false;
+    if (seen.b_hi >= 0) {
+      h.b_hi[i] = flip ? seen.b_lo : seen.b_hi;
+      h.b_lo[i] = flip ? seen.b_hi : seen.b_lo;
+    }
   }
   for (int i = 0; i < b.m_faces.size(); ++i) {
-    const btVector3 n = oriented(X_WB.getBasis() * btVector3(b.m_faces[i].m_plane[0], b.m_faces[i].m_plane[1], b.m_faces[i].m_plane[2]));
-    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
+    btVector3 n = X_WB.getBasis() * btVector3(b.m_faces[i].m_plane[0], b.m_faces[i].m_plane[1], b.m_faces[i].m_plane[2]);
+    const bool flip = centres_W.dot(n) < 0;
+    if (flip) n *= btScalar(-1);
+    Witnesses w{flip ? h.a_lo[i] : h.a_hi[i], flip ? h.a_hi[i] : h.a_lo[i], -1, -1};
+    if (own_extremes_b) {
+      w.b_hi = flip ? gb.face_lo[i] : gb.face_hi[i];
+      w.b_lo = flip ? gb.face_hi[i] : gb.face_lo[i];
+    }
+    Witnesses seen;
+    if (!TestAxis(a_W, b_W, n, floor(n), floor_far(n), w, &best, &improved, &seen)) return false;
+    if (seen.a_hi >= 0) {
+      h.a_hi[i] = flip ? seen.a_lo : seen.a_hi;
+      h.a_lo[i] = flip ? seen.a_hi : seen.a_lo;
+    }
   }
-  // Edge pairs that span a Minkowski face, each pair of directions once, in Bullet's order.
-  na_W.resize(ga.face_normals.size());
-  nb_W.resize(gb.face_normals.size());
-  for (size_t i = 0; i < ga.face_normals.size(); ++i) na_W[i] = X_WA.getBasis() * ga.face_normals[i];
-  for (size_t i = 0; i < gb.face_normals.size(); ++i) nb_W[i] = -(X_WB.getBasis() * gb.face_normals[i]);
+  // Edge pairs that span a Minkowski face, each pair of directions once, in Bullet's order. The
+  // arcs are compared in the frame of the hull with more edges (only the other's are turned):
+  // A's arcs run between its face normals, B's between its negated ones.
   pairs.clear();
-  eb_planes.resize(gb.edges.size());
-  for (size_t k = 0; k < gb.edges.size(); ++k) eb_planes[k] = UnitOrZero(nb_W[gb.edges[k].f1].cross(nb_W[gb.edges[k].f0]));
-  for (const auto& ea : ga.edges) {
-    const btVector3& p = na_W[ea.f0];
-    const btVector3& q = na_W[ea.f1];
-    const btVector3 q_x_p = UnitOrZero(q.cross(p));
-    for (const auto& eb : gb.edges) {
-      const btVector3& r = nb_W[eb.f0];
-      const btVector3& s = nb_W[eb.f1];
-      if (ArcsCross(p, q, q_x_p, r, s, eb_planes[&eb - gb.edges.data()])) pairs.emplace_back(ea.axis, eb.axis);
+  const bool in_a = ga.edges.size() >= gb.edges.size();
+  const HullEdgeGraph& big = in_a ? ga : gb;
+  const HullEdgeGraph& small = in_a ? gb : ga;
+  const btMatrix3x3 R = in_a ? X_WA.getBasis().transpose() * X_WB.getBasis() : X_WB.getBasis().transpose() * X_WA.getBasis();
+  const btScalar big_sign = in_a ? 1 : -1;  // B's normals are negated
+  turned.resize(small.face_normals.size());
+  for (size_t i = 0; i < small.face_normals.size(); ++i) turned[i] = (R * small.face_normals[i]) * -big_sign;
+  small_arcs.resize(small.edges.size());
+  for (size_t k = 0; k < small.edges.size(); ++k) small_arcs[k] = R * small.edges[k].arc;
+  signed_normals.resize(big.face_normals.size());
+  for (size_t i = 0; i < big.face_normals.size(); ++i) signed_normals[i] = big.face_normals[i] * big_sign;
+  // ArcsCross's four dot products, each computed once: every big-side normal with every small
+  // arc's plane, every small-side normal with every big arc's plane.
+  const size_t ns = small.edges.size(), nt = turned.size();
+  normal_x_small.resize(signed_normals.size() * ns);
+  for (size_t i = 0; i < signed_normals.size(); ++i)
+    for (size_t k = 0; k < ns; ++k) normal_x_small[i * ns + k] = signed_normals[i].dot(small_arcs[k]);
+  turned_x_big.resize(big.edges.size() * nt);
+  for (size_t e = 0; e < big.edges.size(); ++e)
+    for (size_t j = 0; j < nt; ++j) turned_x_big[e * nt + j] = turned[j].dot(big.edges[e].arc);
+  for (size_t ei = 0; ei < big.edges.size(); ++ei) {
+    const auto& e = big.edges[ei];
+    const btScalar* p_x = &normal_x_small[e.f0 * ns];
+    const btScalar* q_x = &normal_x_small[e.f1 * ns];
+    const btScalar* x_big = &turned_x_big[ei * nt];
+    for (size_t k = 0; k < ns; ++k) {
+      const auto& f = small.edges[k];
+      // The big arc p->q (planes e.arc) against the small arc r->s (its ends f.f0, f.f1).
+      if (ArcsCross(x_big[f.f0], x_big[f.f1], p_x[k], q_x[k])) {
+        if (in_a)
+          pairs.push_back({e.axis, f.axis, e.vertex, f.vertex});
+        else
+          pairs.push_back({f.axis, e.axis, f.vertex, e.vertex});
+      }
     }
   }
   for (int ia : ga.uncovered)
-    for (int ib = 0; ib < static_cast<int>(gb.axes.size()); ++ib) pairs.emplace_back(ia, ib);
+    for (int ib = 0; ib < static_cast<int>(gb.axes.size()); ++ib) pairs.push_back({ia, ib, -1, -1});
   for (int ib : gb.uncovered)
-    for (int ia = 0; ia < static_cast<int>(ga.axes.size()); ++ia) pairs.emplace_back(ia, ib);
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  for (const auto& [ia, ib] : pairs) {
-    const btVector3 e_a = X_WA.getBasis() * ga.axes[ia];
-    const btVector3 e_b = X_WB.getBasis() * gb.axes[ib];
+    for (int ia = 0; ia < static_cast<int>(ga.axes.size()); ++ia) pairs.push_back({ia, ib, -1, -1});
+  // In axis order; of the entries of one axis pair the first (stable: an edge pair's) is kept.
+  std::stable_sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                          [](const AxisPair& x, const AxisPair& y) { return x.ia == y.ia && x.ib == y.ib; }),
+              pairs.end());
+  for (const AxisPair& pr : pairs) {
+    const btVector3 e_a = X_WA.getBasis() * ga.axes[pr.ia];
+    const btVector3 e_b = X_WB.getBasis() * gb.axes[pr.ib];
     btVector3 n = e_a.cross(e_b);
     if (NearlyZero(n)) continue;
-    n = oriented(n.normalize());
-    if (!TestAxis(a_W, b_W, n, floor(n), &best, &improved)) return false;
+    n.normalize();
+    if (centres_W.dot(n) < 0) n *= btScalar(-1);
+    // The edge pair's ends: each hull's support along the Minkowski face's normal (+-n).
+    const Witnesses w{pr.va, pr.va, pr.vb, pr.vb};
+    if (!TestAxis(a_W, b_W, n, floor(n), floor_far(n), w, &best, &improved)) return false;
     if (improved) {  // faces were tested first: the least overlap is now this edge pair's
       best.from_edges = true;
       best.edge_a_W = e_a;

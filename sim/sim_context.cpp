@@ -2,8 +2,11 @@
 // transforms place the principal frame at the body origin) and the gripper's multibody layout.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 
+#include "planner/collision.h"
+#include "planner/convex_hull.h"
 #include "sim/bullet_world.h"
 
 namespace graspcheck {
@@ -29,47 +32,87 @@ std::unique_ptr<btConvexHullShape> MakeHull(const std::vector<Eigen::Vector3d>& 
   return hull;
 }
 
-// n unit directions spread evenly over the sphere (Fibonacci lattice).
-std::vector<Eigen::Vector3d> SphereDirections(int n) {
-  std::vector<Eigen::Vector3d> d;
-  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(std::max(0.0, 1.0 - z * z));
-    d.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
-  }
-  return d;
+// Distance from p to the closed hull `h` (0 inside): the nearest of its triangles when p is
+// outside some face plane.
+double DistanceToHull(const TriangleMesh& h, const std::vector<Eigen::Vector4d>& planes, const Eigen::Vector3d& p) {
+  bool outside = false;
+  for (const auto& pl : planes) outside |= pl.head<3>().dot(p) + pl[3] > 0;
+  if (!outside) return 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : h.triangles)
+    best = std::min(best, (p - ClosestPointOnTriangle(p, h.vertices[t[0]], h.vertices[t[1]], h.vertices[t[2]])).norm());
+  return best;
 }
 
-double Support(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& d) {
-  double h = -1e300;
-  for (const auto& p : pts) h = std::max(h, p.dot(d));
-  return h;
-}
-
-// GripperHullBudget's simplification of one hull (its vertices); returns the points to use and
-// the Hausdorff distance to the exact hull (0 when kept exact).
+// GripperHullBudget's simplification of one hull (its vertices): the hull's extreme vertices
+// along the axes, then, one at a time, the vertex farthest outside the hull of those chosen,
+// until every vertex of the exact hull lies within max_deviation of the chosen ones' hull
+// (that largest distance is the Hausdorff distance, the chosen hull lying inside the exact one).
+// Returns the points to use and the deviation (0 when kept exact).
 std::vector<Eigen::Vector3d> SimplifyHull(const std::vector<Eigen::Vector3d>& hull, const GripperHullBudget& budget,
                                           double* deviation) {
   *deviation = 0;
-  if (!budget.simplify || static_cast<int>(hull.size()) <= budget.min_vertices) return hull;
-  static const std::vector<Eigen::Vector3d> kProbe = SphereDirections(2000);
-  for (int k = budget.min_vertices; k < static_cast<int>(hull.size()); k *= 2) {
-    std::vector<Eigen::Vector3d> pts;
-    std::vector<char> taken(hull.size(), 0);
-    for (const Eigen::Vector3d& d : SphereDirections(k)) {
-      size_t best = 0;
-      for (size_t i = 1; i < hull.size(); ++i)
-        if (hull[i].dot(d) > hull[best].dot(d)) best = i;
-      if (!taken[best]) pts.push_back(hull[best]);
-      taken[best] = 1;
+  const int n = static_cast<int>(hull.size());
+  if (!budget.simplify || n <= budget.min_vertices) return hull;
+  std::vector<char> taken(n, 0);
+  std::vector<int> chosen;
+  auto take = [&](int i) {
+    if (!taken[i]) chosen.push_back(i);
+    taken[i] = 1;
+  };
+  for (int k = 0; k < 3; ++k) {
+    int lo = 0, hi = 0;
+    for (int i = 1; i < n; ++i) {
+      if (hull[i][k] < hull[lo][k]) lo = i;
+      if (hull[i][k] > hull[hi][k]) hi = i;
     }
-    if (pts.size() >= hull.size()) break;
-    double dev = 0;
-    for (const Eigen::Vector3d& d : kProbe) dev = std::max(dev, Support(hull, d) - Support(pts, d));
-    if (dev <= budget.max_deviation) {
-      *deviation = dev;
-      return pts;
+    take(lo);
+    take(hi);
+  }
+  std::vector<Eigen::Vector3d> pts;
+  while (static_cast<int>(chosen.size()) < n) {
+    pts.clear();
+    for (int i : chosen) pts.push_back(hull[i]);
+    auto h = ComputeConvexHull(pts);
+    int worst = -1;
+    double worst_d = budget.max_deviation;
+    if (!h) {
+      // Coplanar so far: the vertex farthest from the chosen ones' centroid.
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& p : pts) c += p / static_cast<double>(pts.size());
+      worst_d = -1;
+      for (int i = 0; i < n; ++i)
+        if (!taken[i] && (hull[i] - c).norm() > worst_d) worst_d = (hull[(worst = i)] - c).norm();
+    } else {
+      std::vector<Eigen::Vector4d> planes;
+      for (const auto& t : h->triangles) {
+        const Eigen::Vector3d& a = h->vertices[t[0]];
+        const Eigen::Vector3d nrm = (h->vertices[t[1]] - a).cross(h->vertices[t[2]] - a);
+        if (nrm.norm() > 0) planes.emplace_back(nrm.x() / nrm.norm(), nrm.y() / nrm.norm(), nrm.z() / nrm.norm(), -nrm.dot(a) / nrm.norm());
+      }
+      // The plane distance bounds the distance to the hull from below: pick by it first, and
+      // measure the exact distance only once no vertex is beyond a plane by more than the budget.
+      for (int i = 0; i < n; ++i) {
+        if (taken[i]) continue;
+        double d = -1e300;
+        for (const auto& pl : planes) d = std::max(d, pl.head<3>().dot(hull[i]) + pl[3]);
+        if (d > worst_d) worst_d = d, worst = i;
+      }
+      if (worst < 0) {
+        double dev = 0;
+        for (int i = 0; i < n; ++i) {
+          if (taken[i]) continue;
+          const double d = DistanceToHull(*h, planes, hull[i]);
+          if (d > budget.max_deviation && d > worst_d) worst_d = d, worst = i;
+          dev = std::max(dev, d);
+        }
+        if (worst < 0) {
+          *deviation = dev;
+          return pts;
+        }
+      }
     }
+    take(worst);
   }
   return hull;
 }

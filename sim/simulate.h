@@ -42,10 +42,10 @@ CollisionShape SingleHullShape(const TriangleMesh& mesh_O, double mesh_volume);
 class SimContext;
 
 // Gripper link hulls are simplified within this budget (docs/protocols.md "Gripper hulls"):
-// a non-pad link hull with more than `min_vertices` vertices is replaced by the hull of its
-// support points in K Fibonacci directions (K = 32, 64, 128, ... up to the vertex count), the
-// first whose Hausdorff distance to the exact hull (max support-function gap over 2000
-// directions) is at most max_deviation. Pads stay exact.
+// a non-pad link hull with more than `min_vertices` vertices is replaced by the hull of a subset
+// of its vertices, grown greedily (the axis-extreme vertices, then the vertex farthest outside
+// the hull so far) until every exact hull vertex lies within max_deviation of it: the Hausdorff
+// distance to the exact hull, which contains it. Pads stay exact.
 struct GripperHullBudget {
   bool simplify = true;
   int min_vertices = 32;

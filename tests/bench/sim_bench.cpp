@@ -364,6 +364,16 @@ std::vector<TrialRecord> RunJob(const ValidationJob& job, const GripperHullBudge
   return records;
 }
 
+// Two records of the same trial equal in every field but the timing and the label of the
+// contact generation (pruned or Bullet's own separating-axis search).
+bool SameOutcome(TrialRecord a, TrialRecord b) {
+  a.wall_time = b.wall_time = 0;
+  auto ja = ToJson(a), jb = ToJson(b);
+  for (auto* j : {&ja, &jb})
+    if (j->contains("sim_params") && (*j)["sim_params"].contains("world")) (*j)["sim_params"]["world"].erase("contact_generation");
+  return ja == jb;
+}
+
 // Verdict slots (every protocol of every trial) equal between two runs of the same grasps.
 void CountAgreement(const std::vector<TrialRecord>& a, const std::vector<TrialRecord>& b, long* same, long* slots) {
   for (size_t t = 0; t < a.size() && t < b.size(); ++t)
@@ -385,7 +395,7 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
     std::string gripper;
     int grasps = 0;
     double rate = 0, rate_exact = 0, rate_bullet_sat = 0, plan_cpu = 0;
-    long held = 0, same = 0, slots = 0, steps = 0, same_sat = 0, slots_sat = 0;
+    long held = 0, same = 0, slots = 0, steps = 0, same_sat = 0, slots_sat = 0, identical_sat = 0;
     SimContextInfo info, info_exact;
   };
   std::vector<Row> rows;
@@ -415,6 +425,8 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
       r.rate_exact = recs_exact.size() / cpu_exact;
       r.rate_bullet_sat = recs_bullet_sat.size() / cpu_bullet_sat;
       CountAgreement(recs, recs_bullet_sat, &r.same_sat, &r.slots_sat);
+      for (size_t t = 0; t < recs.size() && t < recs_bullet_sat.size(); ++t)
+        r.identical_sat += SameOutcome(recs[t], recs_bullet_sat[t]);
       for (const auto& rec : recs) {
         r.held += rec.held_all;
         for (const auto& p : rec.protocols) r.steps += p.steps;
@@ -424,20 +436,49 @@ void BM_GrippersOnYcbMug(benchmark::State& state) {
     }
   }
   std::printf("YCB mug, close+gravity6+shake, trials/s of one core (thread CPU):\n");
-  std::printf("  %-14s %6s %12s %12s %12s %11s %18s %10s %10s %10s %9s\n", "gripper", "grasps", "simplified", "exact hulls",
-              "Bullet SAT", "steps/trial", "hull vertices", "held all", "agreement", "same SAT", "plan CPU");
+  std::printf("  %-14s %6s %12s %12s %12s %11s %18s %10s %10s %10s %13s %9s\n", "gripper", "grasps", "simplified", "exact hulls",
+              "Bullet SAT", "steps/trial", "hull vertices", "held all", "agreement", "same SAT", "records = SAT", "plan CPU");
   for (const Row& r : rows) {
     char verts[40];
     std::snprintf(verts, sizeof verts, "%d / %d", r.info.gripper_hull_vertices, r.info_exact.gripper_hull_vertices);
-    std::printf("  %-14s %6d %12.1f %12.1f %12.1f %11.0f %18s %6ld/%-3d %9.1f%% %9.1f%% %8.1f s\n", r.gripper.c_str(), r.grasps,
-                r.rate, r.rate_exact, r.rate_bullet_sat, double(r.steps) / std::max(1, r.grasps), verts, r.held, r.grasps,
-                100.0 * r.same / std::max(1L, r.slots), 100.0 * r.same_sat / std::max(1L, r.slots_sat), r.plan_cpu);
+    std::printf("  %-14s %6d %12.1f %12.1f %12.1f %11.0f %18s %6ld/%-3d %9.1f%% %9.1f%% %9ld/%-3d %8.1f s\n", r.gripper.c_str(),
+                r.grasps, r.rate, r.rate_exact, r.rate_bullet_sat, double(r.steps) / std::max(1, r.grasps), verts, r.held,
+                r.grasps, 100.0 * r.same / std::max(1L, r.slots), 100.0 * r.same_sat / std::max(1L, r.slots_sat),
+                r.identical_sat, r.grasps, r.plan_cpu);
     state.counters[r.gripper + "_trials_per_s"] = r.rate;
     state.counters[r.gripper + "_trials_per_s_exact_hulls"] = r.rate_exact;
     state.counters[r.gripper + "_trials_per_s_bullet_sat"] = r.rate_bullet_sat;
   }
 }
 BENCHMARK(BM_GrippersOnYcbMug)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// One gripper's simplified-hull trials on the YCB mug only, repeated (the planned grasps of
+// BM_GrippersOnYcbMug): the row to profile, e.g.
+//   perf record -g build/bench/sim_bench --benchmark_filter=BM_GripperTrialsOnYcbMug/2
+// Argument: 0 parallel_jaw, 1 franka_hand, 2 robotiq_2f85.
+void BM_GripperTrialsOnYcbMug(benchmark::State& state) {
+  const std::string mug = kCorpus + "/objects/ycb_025_mug/nontextured.ply";
+  if (!std::filesystem::exists(mug)) {
+    state.SkipWithError(("corpus absent: " + mug).c_str());
+    return;
+  }
+  const char* grippers[] = {"parallel_jaw", "franka_hand", "robotiq_2f85"};
+  GripperJob j = PlanJob(mug, grippers[state.range(0)], 200, 16);
+  if (!j.error.empty() || j.job.grasps.empty()) {
+    state.SkipWithError(j.error.empty() ? "no feasible grasp" : j.error.c_str());
+    return;
+  }
+  double cpu = 0;
+  long trials = 0;
+  for (auto _ : state) {
+    double c = 0;
+    trials += static_cast<long>(RunJob(j.job, GripperHullBudget{}, &c, nullptr).size());
+    cpu += c;
+  }
+  state.counters["trials_per_s"] = trials / cpu;
+  state.counters["plan_cpu_s"] = j.plan_cpu;
+}
+BENCHMARK(BM_GripperTrialsOnYcbMug)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Verdicts with simplified link hulls against exact ones, the Franka hand and the Robotiq on the
 // YCB mug, mustard bottle and cracker box: up to 40 planned grasps each (>= 200 trials), every

@@ -115,6 +115,46 @@ TEST(HullSat, SameAxisAsBulletOnRandomHullPairs) {
   EXPECT_GT(edge_points, touching / 20);
 }
 
+// The same, with each pair's hints carried from one call to the next while B moves and turns a
+// little each step, as in a trial (warm hints), and swapped to another pair's (stale ones).
+TEST(HullSat, SameAxisAsBulletWithCarriedHints) {
+  std::mt19937_64 rng(20261221);
+  std::vector<Hull> hulls;
+  hulls.push_back(MakeTestHull(Box(0.01, 0.002, 0.02)));
+  hulls.push_back(MakeTestHull(Box(0.03, 0.03, 0.03)));
+  hulls.push_back(MakeTestHull(Ellipsoid(rng, 80, 0.04, 0.02, 0.03)));
+  hulls.push_back(MakeTestHull(Ellipsoid(rng, 60, 0.01, 0.04, 0.005)));
+  std::normal_distribution<double> g(0, 1);
+  int touching = 0, calls = 0;
+  SatHints stale;
+  for (size_t i = 0; i < hulls.size(); ++i)
+    for (size_t j = 0; j < hulls.size(); ++j) {
+      const Hull& a = hulls[i];
+      const Hull& b = hulls[j];
+      SatHints hints = (i + j) % 2 ? stale : SatHints{};
+      btTransform X_WA = RandomPose(rng, 0.0);
+      btTransform X_WB = RandomPose(rng, 0.8 * (a.radius + b.radius));
+      for (int k = 0; k < 100; ++k) {
+        // B drifts towards A's centre and turns by ~0.02 rad a step.
+        X_WB.setOrigin(X_WB.getOrigin() * 0.995 + btVector3(g(rng), g(rng), g(rng)) * 2e-4);
+        X_WB.setRotation(btQuaternion(btVector3(g(rng), g(rng), g(rng)).normalized(), 0.02) * X_WB.getRotation());
+        btVector3 n_bullet(0, 0, 0), n_ours(0, 0, 0);
+        Points p_bullet, p_ours;
+        const bool bullet = btPolyhedralContactClipping::findSeparatingAxis(a.poly(), b.poly(), X_WA, X_WB, n_bullet, p_bullet);
+        const bool ours = FindLeastOverlapAxis(a.poly(), a.graph, X_WA, b.poly(), b.graph, X_WB, &n_ours, p_ours, &hints);
+        ++calls;
+        ASSERT_EQ(bullet, ours) << "hulls " << i << ", " << j << ", step " << k;
+        if (!bullet) continue;
+        ++touching;
+        EXPECT_EQ(n_bullet, n_ours) << "hulls " << i << ", " << j << ", step " << k;
+        EXPECT_EQ(p_bullet.added, p_ours.added) << "hulls " << i << ", " << j << ", step " << k;
+      }
+      stale = hints;
+    }
+  EXPECT_GT(touching, calls / 4);
+  EXPECT_LT(touching, calls);
+}
+
 // A hull whose topology cannot be read (fewer than 4 points) is left to Bullet.
 TEST(HullSat, ADegenerateHullHasNoGraph) {
   btConvexPolyhedron flat;
