@@ -88,8 +88,11 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
       manifold_ = m_dispatcher->getNewManifold(a->getCollisionObject(), b->getCollisionObject());
       own.push_back(manifold_);
     }
-    // Only for a pair whose own manifold exists.
-    if (own.size() == 1 && Separated(a, b)) {
+    // Only for a pair whose own manifold exists. A pair the pruned search found overlapping at
+    // its last call goes straight to it: the pre-test would fail again (it only ever skips
+    // what the search would find separated, so skipping it changes nothing but the time).
+    if (own.size() == 1 && !(overlapping_ && prune_edge_pairs && info.m_enableSatConvex) && Separated(a, b)) {
+      overlapping_ = false;
       out->setPersistentManifold(own[0]);
       out->refreshContactPoints();
       return;
@@ -104,6 +107,7 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
   btVertexArray face_b_W_, clipped_W_;  // clipping scratch
   btPersistentManifold* manifold_ = nullptr;  // created by processCollision (pruned path), released here
   SatHints hints_;                            // the pair's separating-axis hints, from call to call
+  bool overlapping_ = false;                  // the last pruned search found no separating axis
 
   static bool Graphed(const btCollisionObjectWrapper* w) {
     const auto* g = static_cast<const HullEdgeGraph*>(w->getCollisionShape()->getUserPointer());
@@ -125,7 +129,8 @@ class PretestedHullAlgorithm : public btConvexConvexAlgorithm {
     if (!pa || !pb) return false;
     out->setPersistentManifold(manifold);
     btVector3 n_W;
-    if (FindLeastOverlapAxis(*pa, *ga, a->getWorldTransform(), *pb, *gb, b->getWorldTransform(), &n_W, *out, &hints_)) {
+    overlapping_ = FindLeastOverlapAxis(*pa, *ga, a->getWorldTransform(), *pb, *gb, b->getWorldTransform(), &n_W, *out, &hints_);
+    if (overlapping_) {
       const btScalar threshold = manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
       face_b_W_.resize(0);
       btPolyhedralContactClipping::clipHullAgainstHull(n_W, *pa, *pb, a->getWorldTransform(), b->getWorldTransform(),
