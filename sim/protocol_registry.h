@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/error.h"
+#include "planner/json_util.h"
 #include "sim/sim_params.h"
 #include "sim/trial.h"
 
@@ -28,13 +29,16 @@ namespace graspcheck {
 // Protocols(). A new protocol is its parameter struct in SimParams, its run function and row in
 // sim/simulate.cpp, and its test.
 
-// A suite "sim" key that sets one of a protocol's parameters (docs/suite.md).
+// A suite "sim" key that sets one of a protocol's parameters (docs/suite.md). ApplySimOverrides
+// (sim/sim_params.h), the one reader of a suite's "sim" block, reads every protocol's keys with
+// these rows.
 struct ProtocolParameter {
   const char* key;   // the suite key: "gravity6_hold_time"
   const char* unit;  // "" when dimensionless or a name
   const char* doc;
-  // Sets it from the suite's value. Errors: kInvalidArgument naming "suite sim.KEY".
-  Status (*set)(const nlohmann::json& value, SimParams* params);
+  // Reads the key (when present) into params with its planner/settings.h row's type and range;
+  // a bad value is f's schema error naming the file and JSON pointer.
+  void (*read)(JsonFields& f, SimParams* params);
 };
 
 // What a run function gets (the settled grasp, the trial's record, where states go); defined in

@@ -135,9 +135,10 @@ Status ApplySimOverrides(const nlohmann::json& j, const std::string& file, const
   // Keys and ranges are planner/settings.h's rows (docs/cli.md), shared with the flags.
   f.Setting(settings::kTimeStep, &p->world.time_step).Setting(settings::kSolverIterations, &p->world.solver_iterations);
   f.Setting(settings::kDensity, &p->material.density).Setting(settings::kFriction, &p->material.friction);
-  f.Setting(settings::kGripForce, &p->material.grip_force).Setting(settings::kWrenchDirections, &p->wrench.directions);
-  f.Setting(settings::kGravity6HoldTime, &p->gravity6.hold_time).Setting(settings::kShakeDuration, &p->shake.duration);
-  f.Enum("close_rule", &p->close.rule, {"settled", "strict"});  // docs/protocols.md
+  f.Setting(settings::kGripForce, &p->material.grip_force);
+  // Every protocol's own keys, from the registry (sim/protocol_registry.h; docs/protocols.md).
+  for (const ProtocolInfo& protocol : Protocols())
+    for (const ProtocolParameter& q : protocol.suite_parameters) q.read(f, p);
   if (Status st = f.Finish(); !st.ok()) return st;
   // The ranges above keep every protocol at least one step long only together with time_step.
   if (Status st = ValidateSimParams(*p); !st.ok()) return SchemaError(file, pointer, st.error().message);

@@ -788,41 +788,12 @@ struct ProtocolRun {
 
 namespace {
 
-// A suite "sim" number (docs/suite.md), in its row's range (planner/settings.h, the one home
-// of the ranges, as ApplySimOverrides reads them).
-Status SuiteNumber(const nlohmann::json& v, const RealSetting& row, double* x) {
-  const std::string where = std::string("suite sim.") + row.key;
-  if (!v.is_number()) return MakeError(ErrorCode::kInvalidArgument, where + " must be a number");
-  if (Status st = CheckSetting(row, v.get<double>(), where); !st.ok()) return st;
-  *x = v.get<double>();
-  return Ok{};
-}
-
-Status SetCloseRule(const nlohmann::json& v, SimParams* p) {
-  if (!v.is_string() || (v != "settled" && v != "strict"))
-    return MakeError(ErrorCode::kInvalidArgument, "suite sim.close_rule must be \"settled\" or \"strict\"");
-  p->close.rule = v.get<std::string>();
-  return Ok{};
-}
-
-Status SetGravity6HoldTime(const nlohmann::json& v, SimParams* p) {
-  return SuiteNumber(v, settings::kGravity6HoldTime, &p->gravity6.hold_time);
-}
-
-Status SetShakeDuration(const nlohmann::json& v, SimParams* p) {
-  return SuiteNumber(v, settings::kShakeDuration, &p->shake.duration);
-}
-
-// An exact integer in the row's range (no truncation, no int overflow).
-Status SetWrenchDirections(const nlohmann::json& v, SimParams* p) {
-  const IntSetting& row = settings::kWrenchDirections;
-  int64_t x = 0;
-  std::string why;
-  if (!JsonToInt64(v, row.min, row.max, &x, &why))
-    return MakeError(ErrorCode::kInvalidArgument, std::string("suite sim.") + row.key + " " + why);
-  p->wrench.directions = static_cast<int>(x);
-  return Ok{};
-}
+// Each protocol's suite keys, read with their planner/settings.h rows (the one home of the
+// ranges, docs/cli.md) by ApplySimOverrides.
+void ReadCloseRule(JsonFields& f, SimParams* p) { f.Enum("close_rule", &p->close.rule, {"settled", "strict"}); }
+void ReadGravity6HoldTime(JsonFields& f, SimParams* p) { f.Setting(settings::kGravity6HoldTime, &p->gravity6.hold_time); }
+void ReadShakeDuration(JsonFields& f, SimParams* p) { f.Setting(settings::kShakeDuration, &p->shake.duration); }
+void ReadWrenchDirections(JsonFields& f, SimParams* p) { f.Setting(settings::kWrenchDirections, &p->wrench.directions); }
 
 }  // namespace
 
@@ -831,19 +802,19 @@ const std::vector<ProtocolInfo>& Protocols() {
   static const std::vector<ProtocolInfo> table = {
       {"close", "the fingers close on the weightless object and the grasp settles; every other protocol branches from it",
        true, [](const SimParams& p) { return p.close.ToJson(); },
-       {{"close_rule", "", "how close is judged: \"settled\" (default) or \"strict\" (the rule before issue 13)", SetCloseRule}},
+       {{"close_rule", "", "how close is judged: \"settled\" (default) or \"strict\" (the rule before issue 13)", ReadCloseRule}},
        nullptr},
       {"gravity6", "gravity along +x, -x, +y, -y, +z, -z of the world in turn, each a branch; the worst verdict", true,
        [](const SimParams& p) { return p.gravity6.ToJson(); },
-       {{"gravity6_hold_time", "s", "time per direction", SetGravity6HoldTime}},
+       {{"gravity6_hold_time", "s", "time per direction", ReadGravity6HoldTime}},
        [](const ProtocolRun& r) { return RunGravity6(r.ctx, r.settled, r.states); }},
       {"shake", "the palm shakes in translation and rotation on all axes at once under gravity", true,
        [](const SimParams& p) { return p.shake.ToJson(); },
-       {{"shake_duration", "s", "length of the shake", SetShakeDuration}},
+       {{"shake_duration", "s", "length of the shake", ReadShakeDuration}},
        [](const ProtocolRun& r) { return RunShake(r.ctx, r.settled, r.states); }},
       {"wrench", "ramped wrenches along 6-D directions until the grasp breaks: the empirical epsilon", false,
        [](const SimParams& p) { return p.wrench.ToJson(); },
-       {{"wrench_directions", "", "unit directions in the 6-D wrench space", SetWrenchDirections}},
+       {{"wrench_directions", "", "unit directions in the 6-D wrench space", ReadWrenchDirections}},
        [](const ProtocolRun& r) { return RunWrench(r.ctx, r.settled, &r.record->empirical_epsilon, r.states); }},
       {"lift", "the palm lifts the object along +z of the world under gravity, then holds it", false,
        [](const SimParams& p) { return p.lift.ToJson(); }, {},

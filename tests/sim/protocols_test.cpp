@@ -56,8 +56,9 @@ TEST(ProtocolRegistry, EveryRecordGivesEveryProtocolsParameters) {
   EXPECT_EQ(j["lift"]["height"].get<double>(), 0.2);
 }
 
-// Each suite key sets its own protocol's parameters and nothing else; a value of the wrong type
-// is a named error.
+// Each suite key sets its own protocol's parameters and nothing else, read by the one reader of
+// a suite's "sim" block (ApplySimOverrides) through the registry; a value of the wrong type is
+// the schema error naming the key's JSON pointer.
 TEST(ProtocolRegistry, SuiteParametersSetTheirProtocolOnly) {
   int count = 0;
   for (const ProtocolInfo& p : Protocols())
@@ -66,20 +67,21 @@ TEST(ProtocolRegistry, SuiteParametersSetTheirProtocolOnly) {
       const bool text = std::string(q.key) == "close_rule";
       SimParams params;
       const nlohmann::json before = params.ToJson();
-      ASSERT_TRUE(q.set(text ? nlohmann::json("strict") : nlohmann::json(3.0), &params).ok()) << q.key;
+      const nlohmann::json good = {{q.key, text ? nlohmann::json("strict") : nlohmann::json(3.0)}};
+      ASSERT_TRUE(ApplySimOverrides(good, "suite", "/sim", &params).ok()) << q.key;
       const nlohmann::json after = params.ToJson();
       for (const auto& [section, v] : before.items())
         if (section == p.name) EXPECT_NE(after[section], v) << q.key;
         else EXPECT_EQ(after[section], v) << q.key << " changed " << section;
-      auto bad = q.set(text ? nlohmann::json(3.0) : nlohmann::json("3"), &params);
+      const nlohmann::json wrong = {{q.key, text ? nlohmann::json(3.0) : nlohmann::json("3")}};
+      auto bad = ApplySimOverrides(wrong, "suite", "/sim", &params);
       ASSERT_FALSE(bad.ok()) << q.key;
-      EXPECT_EQ(bad.error().code, ErrorCode::kInvalidArgument);
-      EXPECT_NE(bad.error().message.find(std::string("sim.") + q.key), std::string::npos) << bad.error().message;
+      EXPECT_EQ(bad.error().code, ErrorCode::kSchemaViolation);
+      EXPECT_NE(bad.error().message.find(std::string("/sim/") + q.key), std::string::npos) << bad.error().message;
     }
   EXPECT_EQ(count, 4);  // close_rule, gravity6_hold_time, shake_duration, wrench_directions
   SimParams params;
-  const ProtocolParameter& hold = FindProtocol("gravity6")->suite_parameters.at(0);
-  ASSERT_TRUE(hold.set(0.25, &params).ok());
+  ASSERT_TRUE(ApplySimOverrides({{"gravity6_hold_time", 0.25}}, "suite", "/sim", &params).ok());
   EXPECT_EQ(params.gravity6.hold_time, 0.25);
 }
 
