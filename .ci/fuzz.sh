@@ -70,7 +70,8 @@ make_corpus() {
     results)  # run.json NUL units/unit.json NUL trials.jsonl NUL timing.json, one unit of the baseline
       local unit=box__parallel_jaw
       { cat results/baseline/run.json; printf '\0'; cat "results/baseline/units/$unit.json"; printf '\0'
-        grep '"object":"box"' results/baseline/trials.jsonl | grep '"gripper":"parallel_jaw"' | head -n 2; printf '\0'
+        # awk, not grep | head: head's early exit would be a SIGPIPE failure under pipefail
+        awk '/"object":"box"/ && /"gripper":"parallel_jaw"/ && n < 2 { print; n++ }' results/baseline/trials.jsonl; printf '\0'
         cat results/baseline/timing.json; } > "$scratch/corpus/results/$unit" ;;
   esac
 }
@@ -78,17 +79,18 @@ make_corpus() {
 fuzz_one() {
   local t=$1 findings="$root/$build/fuzz-findings/$t" log="$scratch/$t.log" status=0
   mkdir -p "$findings"
+  local kept_before; kept_before=$(ls -A "$findings" | wc -l)
   make_corpus "$t"
   local extra=()
   [ "$t" = contacts ] && extra=(-close_fd_mask=1)  # the quality command prints its JSON result
-  # urdfdom (Debian's liburdfdom-model) leaks inside urdf::parseURDF on some malformed files:
-  # a third-party leak, not ours, so leak detection is off for that target only (docs/fuzzing.md).
-  [ "$t" = urdf ] && extra=(-detect_leaks=0)
-  (cd "$scratch" && "$root/$build/fuzz/${t}_fuzzer" "corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=25 \
+  (cd "$scratch" && "$root/$build/fuzz/${t}_fuzzer" "corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=25 -seed="$fuzz_seed" \
      -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$findings/" > "$log" 2>&1) || status=$?
   local execs secs
-  execs=$(awk '/stat::number_of_executed_units/ {print $2}' "$log")
-  secs=$(awk '/Done [0-9]+ runs in/ {print $(NF-1)}' "$log")
+  # The last figures: a child process (the mesh reader's) may have printed its own before.
+  execs=$(awk '/stat::number_of_executed_units/ {n = $2} END {print n}' "$log")
+  secs=$(awk '/Done [0-9]+ runs in/ {s = $(NF-1)} END {print s}' "$log")
+  # A finding kept by any process of the run counts, whatever the fuzzer's exit status.
+  if [ $status -eq 0 ] && [ "$(ls -A "$findings" | wc -l)" -gt "$kept_before" ]; then status=1; fi
   [ -n "$secs" ] || secs=$seconds
   if [ $status -eq 0 ]; then
     echo "fuzz $t: ${execs:-0} executions in ${secs} s ($(( ${execs:-0} / (secs > 0 ? secs : 1) )) exec/s), no finding"
@@ -100,6 +102,12 @@ fuzz_one() {
   fi
 }
 
+# Leaks inside third-party parsers (assimp, urdfdom) on malformed input are suppressed by
+# library; any other leak is a finding (tests/fuzz/lsan.supp).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0}
+# A fixed seed by default, so a CI run repeats the same mutations and a finding reproduces;
+# GRASPCHECK_FUZZ_SEED=0 lets libFuzzer pick one (to explore further by hand).
+fuzz_seed=${GRASPCHECK_FUZZ_SEED:-1}
 jobs=${GRASPCHECK_FUZZ_JOBS:-$(nproc)}
 failed=0
 for t in "${run[@]}"; do

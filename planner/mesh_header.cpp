@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -169,6 +170,14 @@ Status CheckPly(const std::string& path, uintmax_t file_size, const std::string&
         if (!p.size) return Truncated(path, "PLY property type '" + type + "' is not a PLY type");
       }
       elements.back().properties.push_back(p);
+    } else if (!w.empty() && w != "ply" && w != "comment" && w != "obj_info") {
+      // assimp's reader searches on past a line it does not know, and can loop (a fuzzer
+      // finding): the header holds only the keywords of the PLY format.
+      std::string shown = w.substr(0, 24);
+      for (char& c : shown)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+      return Truncated(path, "PLY header line '" + shown + (w.size() > 24 ? "..." : "") +
+                                 "' is not a PLY keyword (format, element, property, comment, obj_info)");
     }
   }
   const bool ascii = format == "ascii";
@@ -276,13 +285,56 @@ Status CheckOff(const std::string& path, uintmax_t file_size) {
     vs = r.Token();
   }
   const std::string fs_ = r.Token();
-  if (!ParseCount(vs, &v) || !ParseCount(fs_, &f)) return Ok{};  // assimp reports its own error
+  // assimp reads the counts with strtoul, unchecked: a count of 20 digits or "-1" wraps to an
+  // allocation of gigabytes (a fuzzer finding). A count beyond 19 digits is beyond every limit.
+  auto count = [](const std::string& t, uint64_t* n) {
+    if (ParseCount(t, n)) return true;
+    const bool digits = !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (digits) *n = UINT64_MAX;
+    return digits;
+  };
+  if (!count(vs, &v) || !count(fs_, &f))
+    return Truncated(path, "the OFF header's counts '" + vs.substr(0, 24) + " " + fs_.substr(0, 24) + "' are not counts");
   if (Status st = CheckCounts(path, v, f); !st.ok()) return st;
   // A vertex is at least "x y z\n" (6 bytes), a face at least "3 a b c\n" (8 bytes).
   const long double least = 6.0L * v + 8.0L * f;
   if (least > static_cast<long double>(file_size))
     return Truncated(path, "the OFF header declares " + std::to_string(v) + " vertices and " + std::to_string(f) +
                                " faces, more than its " + std::to_string(file_size) + " bytes can hold");
+  return Ok{};
+}
+
+// COLLADA's number lists (<p>, <v>, <vcount>, <h>, <float_array>, <int_array>) hold only
+// numbers: Debian's assimp loops for ever on a stray character inside an index list (a fuzzer
+// finding, "<p>0 2 1 0$1 ...</p>"), so any other character is refused before it reads the file.
+Status CheckColladaNumberLists(const std::string& path) {
+  static const char* const kLists[] = {"p", "v", "vcount", "h", "float_array", "int_array"};
+  ChunkReader r(path, 0);
+  uint64_t offset = 0;  // of the character last read
+  auto next = [&] {
+    ++offset;
+    return r.Get();
+  };
+  for (int c = next(); c >= 0;) {
+    if (c != '<') {
+      c = next();
+      continue;
+    }
+    std::string name;
+    while ((c = next()) >= 0 && !std::isspace(c) && c != '>' && c != '/' && name.size() < 16) name += static_cast<char>(c);
+    if (std::find_if(std::begin(kLists), std::end(kLists), [&](const char* l) { return name == l; }) == std::end(kLists))
+      continue;
+    int prev = 0;
+    while (c >= 0 && c != '>') prev = c, c = next();  // the rest of the start tag
+    if (c < 0 || prev == '/') continue;              // the end of the file, or an empty <p/>
+    while ((c = next()) >= 0 && c != '<')
+      if (!std::isspace(c) && !std::isdigit(c) && !std::strchr("+-.eE", c)) {
+        char shown[8];
+        std::snprintf(shown, sizeof shown, std::isprint(c) ? "'%c'" : "0x%02x", c);
+        return Truncated(path, "COLLADA <" + name + "> holds " + shown + " at byte " + std::to_string(offset) +
+                                   ", which is not part of a number");
+      }
+  }
   return Ok{};
 }
 
@@ -299,6 +351,7 @@ Status CheckMeshHeader(const std::string& path, uintmax_t file_size) {
   if (head.compare(0, 4, "ply\n") == 0 || head.compare(0, 5, "ply\r\n") == 0) return CheckPly(path, file_size, head);
   if (ext == ".stl") return CheckBinaryStl(path, file_size, head);
   if (ext == ".off") return CheckOff(path, file_size);
+  if (ext == ".dae") return CheckColladaNumberLists(path);
   return Ok{};
 }
 

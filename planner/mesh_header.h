@@ -14,7 +14,8 @@ namespace graspcheck {
 // every element the header declares must be present in the file (kUnreadableFormat names the
 // element, what was promised and what the file holds), and the vertex and face counts must
 // be within kMaxMeshVertices / kMaxMeshTriangles (kLimitExceeded). Other files pass. Linear
-// in the file size, and reads it in fixed-size chunks.
+// in the file size, and reads it in fixed-size chunks. COLLADA: its number lists hold only
+// numbers (kUnreadableFormat names the element and the character).
 Status CheckMeshHeader(const std::string& path, uintmax_t file_size);
 
 }  // namespace graspcheck

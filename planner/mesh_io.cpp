@@ -5,6 +5,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cerrno>
+#include <cstring>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
@@ -12,6 +15,12 @@
 #include <map>
 #include <numeric>
 #include <unordered_map>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "planner/file_io.h"
 
@@ -453,6 +462,12 @@ Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped, 
     const aiMesh* mesh = scene->mMeshes[m];
     vertices += mesh->mNumVertices;
     faces += mesh->mNumFaces;
+    // A face without indices passes ValidateDataStructure but breaks Triangulate's count
+    // (an ai_assert abort in Debian's assimp): refused here, by name.
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+      if (mesh->mFaces[f].mNumIndices == 0 || !mesh->mFaces[f].mIndices)
+        return MakeError(ErrorCode::kUnreadableFormat, "mesh " + path + ": face " + std::to_string(f) + " of mesh " +
+                                                           std::to_string(m) + " has no vertex indices");
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
@@ -480,6 +495,154 @@ Expected<TriangleMesh> ReadWithAssimp(const std::string& path, size_t* skipped, 
                                                        std::to_string(i) + ")");
   }
   return mesh;
+}
+
+// ReadWithAssimp's result as bytes, for the pipe from the child process that ran it.
+void PutU64(std::string* s, uint64_t v) { s->append(reinterpret_cast<const char*>(&v), sizeof v); }
+void PutString(std::string* s, const std::string& t) {
+  PutU64(s, t.size());
+  s->append(t);
+}
+std::string EncodeRead(const Expected<TriangleMesh>& r, size_t skipped, const std::vector<std::string>& warnings) {
+  std::string s;
+  PutU64(&s, r.ok());
+  if (!r.ok()) {
+    PutU64(&s, static_cast<uint64_t>(r.error().code));
+    PutString(&s, r.error().message);
+    return s;
+  }
+  PutU64(&s, skipped);
+  PutU64(&s, warnings.size());
+  for (const auto& w : warnings) PutString(&s, w);
+  PutU64(&s, r->vertices.size());
+  for (const auto& v : r->vertices) s.append(reinterpret_cast<const char*>(v.data()), 3 * sizeof(double));
+  PutU64(&s, r->triangles.size());
+  for (const auto& t : r->triangles) s.append(reinterpret_cast<const char*>(t.data()), 3 * sizeof(int));
+  return s;
+}
+
+// Reads EncodeRead's bytes; false when they are cut short or inconsistent.
+class ReadDecoder {
+ public:
+  explicit ReadDecoder(const std::string& s) : s_(s) {}
+  bool Raw(void* out, uint64_t n) {
+    if (!ok_ || n > s_.size() - pos_) return ok_ = false;
+    std::memcpy(out, s_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
+  uint64_t U64() {
+    uint64_t v = 0;
+    Raw(&v, sizeof v);
+    return v;
+  }
+  std::string String() {
+    const uint64_t n = U64();
+    if (!ok_ || n > s_.size() - pos_) return ok_ = false, std::string();
+    std::string t = s_.substr(pos_, n);
+    pos_ += n;
+    return t;
+  }
+  // A count of items of `item_bytes` each that the remaining bytes can hold.
+  uint64_t Count(uint64_t item_bytes) {
+    const uint64_t n = U64();
+    if (ok_ && n > (s_.size() - pos_) / item_bytes) ok_ = false;
+    return ok_ ? n : 0;
+  }
+  bool ok() const { return ok_ && pos_ == s_.size(); }
+
+ private:
+  const std::string& s_;
+  size_t pos_ = 0;
+  bool ok_ = true;
+};
+
+// ReadWithAssimp in a child process, so that a file which crashes or hangs assimp costs one named
+// error (a fuzzer finds such files in Debian's assimp 5.2 within minutes). The child writes its
+// result to a pipe and exits; the parent waits at most the time limit (kMeshReadSeconds) and
+// kills it after. Where no child can be made (no pipe, no fork), it reads in this process.
+Expected<TriangleMesh> ReadWithAssimpIsolated(const std::string& path, uintmax_t file_size, size_t* skipped,
+                                              std::vector<std::string>* warnings) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return ReadWithAssimp(path, skipped, warnings);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return ReadWithAssimp(path, skipped, warnings);
+  }
+  if (pid == 0) {  // the child: read, write the result, and leave without running exit handlers
+    ::close(fds[0]);
+    // A fault in assimp ends the child by its signal, which the parent names; handlers that the
+    // parent installed (a sanitizer's, a fuzzer's) would report it as their own process's crash.
+    for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGFPE, SIGILL}) ::signal(sig, SIG_DFL);
+    size_t child_skipped = 0;
+    std::vector<std::string> child_warnings;
+    const std::string out = EncodeRead(ReadWithAssimp(path, &child_skipped, &child_warnings), child_skipped, child_warnings);
+    size_t done = 0;
+    while (done < out.size()) {
+      const ssize_t n = ::write(fds[1], out.data() + done, out.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      done += static_cast<size_t>(n);
+    }
+    ::_exit(done == out.size() ? 0 : 1);
+  }
+  ::close(fds[1]);
+  const double limit_s = kMeshReadSeconds + kMeshReadSecondsPerMiB * static_cast<double>(file_size) / (1 << 20);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(limit_s);
+  std::string data;
+  bool timed_out = false;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min<int64_t>(left.count(), 1 << 30)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) timed_out = true;
+    if (ready <= 0) break;
+    const ssize_t n = ::read(fds[0], buf.data(), buf.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    data.append(buf.data(), static_cast<size_t>(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out)
+    return MakeError(ErrorCode::kLimitExceeded, "mesh " + path + ": assimp did not finish reading it within " +
+                                                    Format("%.3g s", limit_s) + " (the limit for a file of its size; "
+                                                    "a malformed file can make assimp loop), so the read was stopped");
+  if (WIFSIGNALED(status))
+    return MakeError(ErrorCode::kUnreadableFormat, "mesh " + path + " is malformed: assimp crashed reading it (signal " +
+                                                       std::to_string(WTERMSIG(status)) + ", " + strsignal(WTERMSIG(status)) + ")");
+  ReadDecoder d(data);
+  const bool ok = d.U64() != 0;
+  Expected<TriangleMesh> result = MakeError(ErrorCode::kInternal, "");
+  if (!ok) {
+    const auto code = static_cast<ErrorCode>(d.U64());
+    result = MakeError(code, d.String());
+  } else {
+    *skipped = d.U64();
+    const uint64_t n_warnings = d.Count(sizeof(uint64_t));
+    for (uint64_t i = 0; i < n_warnings; ++i) warnings->push_back(d.String());
+    TriangleMesh mesh;
+    mesh.vertices.resize(d.Count(3 * sizeof(double)));
+    for (auto& v : mesh.vertices) d.Raw(v.data(), 3 * sizeof(double));
+    mesh.triangles.resize(d.Count(3 * sizeof(int)));
+    for (auto& t : mesh.triangles) d.Raw(t.data(), 3 * sizeof(int));
+    result = std::move(mesh);
+  }
+  if (!d.ok() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return MakeError(ErrorCode::kUnreadableFormat, "mesh " + path + ": assimp's reader ended without a result (exit status " +
+                                                       std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  return result;
 }
 
 // The mesh's size must be one graspcheck's tolerances (weld 1e-9 m, degeneracy, cross
@@ -682,7 +845,7 @@ Expected<LoadedMesh> LoadMesh(const std::string& path, const LoadOptions& option
   if (!native) {
     out.mesh = TriangleMesh{};
     skipped = 0;
-    auto read = ReadWithAssimp(path, &skipped, &load_warnings);
+    auto read = ReadWithAssimpIsolated(path, size, &skipped, &load_warnings);
     if (!read.ok()) return read.error();
     out.mesh = std::move(*read);
   }

@@ -13,6 +13,11 @@ namespace graspcheck {
 // checked from the file's header (PLY, STL, OFF) before anything is allocated.
 constexpr size_t kMaxMeshVertices = 10'000'000;
 constexpr size_t kMaxMeshTriangles = 10'000'000;
+// Files that are not plain OBJ are read by assimp in a child process (a malformed file can
+// crash or hang it): the child gets kMeshReadSeconds plus kMeshReadSecondsPerMiB for each MiB of
+// the file before it is killed (kLimitExceeded); a crash is kUnreadableFormat.
+constexpr double kMeshReadSeconds = 10.0;
+constexpr double kMeshReadSecondsPerMiB = 1.0;
 // m, after scaling: the sizes the weld tolerance and the degeneracy test are meaningful for.
 constexpr double kMinMeshExtent = 1e-6;
 constexpr double kMaxMeshExtent = 1e5;

@@ -19,6 +19,9 @@
 #include <new>
 #include <thread>
 #include <unordered_map>
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
 
 namespace graspcheck {
 
@@ -341,7 +344,9 @@ std::string CpuFeatures() {
   if (__builtin_cpu_supports("avx")) f += "avx ";
   if (__builtin_cpu_supports("avx2")) f += "avx2 ";
   if (__builtin_cpu_supports("fma")) f += "fma ";
-  if (__builtin_cpu_supports("f16c")) f += "f16c ";
+  // clang 14's __builtin_cpu_supports does not know "f16c": CPUID leaf 1, ECX, as gcc reads it.
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  if (__get_cpuid(1, &eax, &ebx, &ecx, &edx) && (ecx & bit_F16C)) f += "f16c ";
   if (__builtin_cpu_supports("popcnt")) f += "popcnt ";
   if (__builtin_cpu_supports("avx512f")) f += "avx512f ";
   if (__builtin_cpu_supports("avx512bw")) f += "avx512bw ";

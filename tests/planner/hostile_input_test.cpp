@@ -124,6 +124,22 @@ TEST(HostileMesh, BinaryPlyWhoseFaceListsRunPastTheEnd) {
   EXPECT_TRUE(Contains(r.error().message, "element 'face' at item 11 of 12")) << r.error().message;
 }
 
+// Found by the mesh fuzzer: faces with no vertex indices pass assimp's ValidateDataStructure and
+// then abort its Triangulate step (ai_assert). Refused by name before post-processing.
+TEST(HostileMesh, BinaryPlyFacesWithoutIndicesAreNamedNotAnAbort) {
+  Dir dir;
+  std::string s =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  const float p[4][3] = {{0, 0, 0}, {0.05f, 0, 0}, {0, 0.05f, 0}, {0, 0, 0.05f}};
+  s.append(reinterpret_cast<const char*>(p), sizeof p);
+  s += std::string(4, '\0');  // four faces, each a list of 0 indices
+  const auto r = LoadMesh(dir.File("no_indices.ply", s));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kUnreadableFormat);
+  EXPECT_TRUE(Contains(r.error().message, "has no vertex indices")) << r.error().message;
+}
+
 TEST(HostileMesh, AsciiPlyClaimingTenMillionVerticesFailsAtOnce) {
   Dir dir;
   std::string s = "ply\nformat ascii 1.0\nelement vertex 10000000\nproperty float x\nproperty float y\nproperty float z\n"
@@ -163,6 +179,88 @@ TEST(HostileMesh, PlyPropertyOfNoPlyTypeIsRefusedBeforeAssimp) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::kUnreadableFormat);
   EXPECT_TRUE(Contains(r.error().message, "'lis000001' is not a PLY type")) << r.error().message;
+}
+
+// Found by the mesh fuzzer: a header line that is no PLY keyword ("pro\xe3\xe3...perty") sent
+// assimp's reader searching on for ever. Only PLY's keywords may appear in the header.
+TEST(HostileMesh, PlyHeaderLineThatIsNoKeywordIsRefusedBeforeAssimp) {
+  Dir dir;
+  const std::string s =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 4\npro\xe3\xe3\xe3perty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n0.05 0 0\n0 0.05 0\n0 0 0.05\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const auto r = LoadMesh(dir.File("bad_keyword.ply", s));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kUnreadableFormat);
+  EXPECT_TRUE(Contains(r.error().message, "is not a PLY keyword")) << r.error().message;
+}
+
+// Found by the mesh fuzzer: a stray '$' in a COLLADA index list sent assimp's reader into an
+// endless loop. Number lists hold numbers only; a valid tetrahedron still loads.
+TEST(HostileMesh, ColladaIndexListWithAStrayCharacterIsRefusedBeforeAssimp) {
+  Dir dir;
+  auto dae = [](const std::string& indices) {
+    return "<?xml version=\"1.0\"?>\n<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+           "<asset><unit name=\"meter\" meter=\"1\"/><up_axis>Z_UP</up_axis></asset><library_geometries>"
+           "<geometry id=\"g\"><mesh><source id=\"p\"><float_array id=\"pa\" count=\"12\">0 0 0 0.05 0 0 0 0.05 0 0 0 "
+           "0.05</float_array><technique_common><accessor source=\"#pa\" count=\"4\" stride=\"3\"><param name=\"X\" "
+           "type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" type=\"float\"/></accessor>"
+           "</technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" source=\"#p\"/></vertices>"
+           "<triangles count=\"4\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/><p>" +
+           indices +
+           "</p></triangles></mesh></geometry></library_geometries><library_visual_scenes><visual_scene id=\"s\">"
+           "<node id=\"n\"><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes>"
+           "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+  };
+  const auto good = LoadMesh(dir.File("tetra.dae", dae("0 2 1 0 1 3 0 3 2 1 2 3")));
+  ASSERT_TRUE(good.ok()) << good.error().message;
+  EXPECT_EQ(good->mesh.triangles.size(), 4u);
+  const auto r = LoadMesh(dir.File("stray.dae", dae("0 2 1 0$1 3 0 3 2 1 2 3")));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kUnreadableFormat);
+  EXPECT_TRUE(Contains(r.error().message, "COLLADA <p> holds '$'")) << r.error().message;
+}
+
+// Found by the mesh fuzzer: NUL bytes inside a PLY property name make Debian's assimp 5.2 crash
+// (SIGSEGV under ASan) or loop (Release). assimp reads in a child process, so either is one named
+// error naming assimp, within the time limit, and this process goes on.
+TEST(HostileMesh, AFileThatCrashesOrHangsAssimpIsANamedError) {
+  Dir dir;
+  std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 4\nproperty list uchar int vertex_";
+  s += std::string(7, '\0') + "\"end_header\n";
+  const float p[4][3] = {{0, 0, 0}, {0.05f, 0, 0}, {0, 0.05f, 0}, {0, 0, 0.05f}};
+  s.append(reinterpret_cast<const char*>(p), sizeof p);
+  const unsigned char faces[] = {3, 0, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 3, 0, 0, 0, 0, 1, 0, 0, 0, 3, 0, 0, 0,
+                                 3, 0, 0, 0, 0, 3, 0, 0, 0, 2, 0, 0, 0, 3, 1, 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0};
+  s.append(reinterpret_cast<const char*>(faces), sizeof faces);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = LoadMesh(dir.File("nul_name.ply", s));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(r.error().code == ErrorCode::kUnreadableFormat || r.error().code == ErrorCode::kLimitExceeded)
+      << r.error().ToString();
+  EXPECT_TRUE(Contains(r.error().message, "assimp")) << r.error().message;
+  EXPECT_LT(seconds, kMeshReadSeconds + 5);
+  // The process that asked is unharmed: the next file loads.
+  EXPECT_TRUE(LoadMesh(AssetDirectory() + "/objects/box.obj").ok());
+}
+
+// Found by the mesh fuzzer: assimp reads OFF counts with an unchecked strtoul, so a count of 100
+// digits wrapped to an 11 GB allocation. Beyond 19 digits is beyond every limit; "-1" is no count.
+TEST(HostileMesh, OffCountsThatOverflowAreALimitAndNegativeOnesAreRefused) {
+  Dir dir;
+  const std::string body = " 4 0\n0 0 0\n0.05 0 0\n0 0.05 0\n0 0 0.05\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const auto huge = LoadMesh(dir.File("huge.off", "OFF\n" + std::string(100, '8') + body));
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().code, ErrorCode::kLimitExceeded) << huge.error().ToString();
+  const auto negative = LoadMesh(dir.File("negative.off", "OFF\n-1" + body));
+  ASSERT_FALSE(negative.ok());
+  EXPECT_EQ(negative.error().code, ErrorCode::kUnreadableFormat) << negative.error().ToString();
+  EXPECT_TRUE(Contains(negative.error().message, "are not counts")) << negative.error().message;
+  const auto good = LoadMesh(dir.File("tetra.off", "OFF\n4" + body));
+  ASSERT_TRUE(good.ok()) << good.error().ToString();
+  EXPECT_EQ(good->mesh.triangles.size(), 4u);
 }
 
 TEST(HostileMesh, PlyHeaderClaimingABillionVerticesIsALimit) {
