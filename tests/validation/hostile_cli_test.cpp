@@ -78,6 +78,8 @@ TEST_F(HostileCli, HugeBoxIsCalledHuge) {
     obj += "v " + std::string(i & 1 ? "1e300" : "0") + " " + (i & 2 ? "1e300" : "0") + " " + (i & 4 ? "1e300" : "0") + "\n";
   obj += "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\nf 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
   Expect("inspect " + File("huge.obj", obj), 2, {"limit_exceeded", "1e+300 m"});
+  // Every command gives an error the exit code of docs/errors.md's table (render mapped it by hand).
+  Expect("render object " + Path("huge.obj") + " -o " + Path("huge.png"), 2, {"limit_exceeded", "1e+300 m"});
 }
 
 TEST_F(HostileCli, SuiteTyposAreSchemaErrorsWithExit2) {

@@ -179,11 +179,7 @@ int RenderAndWrite(RenderScene scene, const Common& c) {
     if (!cam) return Fail(kExitUsage, cam.error().ToString());
     fo.camera = *cam;
   }
-  if (auto s = WriteFigure(std::move(scene), fo, c.out); !s) {
-    const ErrorCode code = s.error().code;
-    return Fail(code == ErrorCode::kIoError ? kExitIoError : code == ErrorCode::kInvalidArgument ? kExitUsage : kExitFailure,
-                s.error().ToString());
-  }
+  if (auto s = WriteFigure(std::move(scene), fo, c.out); !s) return Fail(s.error());
   std::printf("wrote %s (%dx%d, %g dpi)\n", c.out.c_str(), c.options.width, c.options.height, c.png.dpi);
   return kExitOk;
 }
@@ -195,9 +191,7 @@ Expected<std::shared_ptr<const TriangleMesh>> Load(const std::string& path, cons
   return std::shared_ptr<const TriangleMesh>(std::make_shared<TriangleMesh>(std::move(m->mesh)));
 }
 
-int InputError(const Error& e) {
-  return Fail(e.code == ErrorCode::kIoError ? kExitIoError : kExitInputError, e.ToString());
-}
+int InputError(const Error& e) { return Fail(e); }
 
 int RenderObject(const std::vector<std::string>& pos, const Common& c, bool axes) {
   if (pos.size() != 1) return Fail(kExitUsage, std::string("render ") + (axes ? "axes" : "object") + ": give one MESH");
@@ -557,7 +551,7 @@ int RenderSheet(const std::vector<std::string>& pos, const RenderArgs& a, const 
   const size_t n = entries.size();
   auto s = WriteContactSheet(std::move(entries), root.string(), sp, c.png.dpi, c.out, &missing);
   fs::remove_all(tmp, ec);
-  if (!s) return Fail(s.error().code == ErrorCode::kIoError ? kExitIoError : kExitFailure, s.error().ToString());
+  if (!s) return Fail(s.error());
   std::printf("wrote %s (%zu trials ordered by predicted epsilon; %d rendered from recorded states, %d without a picture)\n",
               c.out.c_str(), n, rendered, missing);
   return kExitOk;
