@@ -51,13 +51,13 @@ json CountsToJson(const FilterCounts& c) {
 
 FilterCounts CountsFromJson(const json& j) {
   FilterCounts c;
-  c.generated = j.value("generated", 0);
-  c.contacts_failed = j.value("contacts_failed", 0);
-  c.collision_failed = j.value("collision_failed", 0);
-  c.reachability_failed = j.value("reachability_failed", 0);
-  c.reachability_skipped = j.value("reachability_skipped", 0);
-  c.force_closure_failed = j.value("force_closure_failed", 0);
-  c.feasible = j.value("feasible", 0);
+  c.generated = IntFieldOr(j, "generated", 0);
+  c.contacts_failed = IntFieldOr(j, "contacts_failed", 0);
+  c.collision_failed = IntFieldOr(j, "collision_failed", 0);
+  c.reachability_failed = IntFieldOr(j, "reachability_failed", 0);
+  c.reachability_skipped = IntFieldOr(j, "reachability_skipped", 0);
+  c.force_closure_failed = IntFieldOr(j, "force_closure_failed", 0);
+  c.feasible = IntFieldOr(j, "feasible", 0);
   return c;
 }
 
@@ -127,9 +127,9 @@ Expected<GraspCandidate> CandidateFromJson(const json& j) {
   if (!j.is_object()) return Bad("candidate must be an object");
   GraspCandidate c;
   try {
-    c.id = j.value("id", 0);
-    c.rank = j.value("rank", -1);
-    c.component = j.value("component", -1);
+    c.id = IntFieldOr(j, "id", 0);
+    c.rank = IntFieldOr(j, "rank", -1);
+    c.component = IntFieldOr(j, "component", -1);
     c.score = j.value("score", 0.0);
     auto X = ParsePose(j.value("X_OG", json()), "X_OG");
     if (!X) return Bad(X.error().message);
@@ -145,8 +145,8 @@ Expected<GraspCandidate> CandidateFromJson(const json& j) {
       if (!n) return n.error();
       contact.p_OC_O = *p;
       contact.nhat_C_O = *n;
-      contact.finger = k.value("finger", 0);
-      contact.triangle = k.value("triangle", -1);
+      contact.finger = IntFieldOr(k, "finger", 0);
+      contact.triangle = IntFieldOr(k, "triangle", -1);
       contact.weight = k.value("weight", 1.0);
       c.contacts.push_back(contact);
     }
@@ -159,8 +159,8 @@ Expected<GraspCandidate> CandidateFromJson(const json& j) {
     const json m = j.value("metrics", json::object());
     c.quality.force_closure = m.value("force_closure", false);
     MetricsFromJson(m, &c.quality);
-    c.quality.facet_contacts = m.value("facet_contacts", 0);
-    c.quality.wrench_count = m.value("wrench_count", 0);
+    c.quality.facet_contacts = IntFieldOr(m, "facet_contacts", 0);
+    c.quality.wrench_count = IntFieldOr(m, "wrench_count", 0);
   } catch (const std::exception& e) {
     return Bad(std::string("candidate: ") + e.what());
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "planner/file_io.h"
 
@@ -203,6 +204,30 @@ bool JsonToInt64(const json& v, int64_t min, int64_t max, int64_t* out, std::str
   }
   *why = "must be " + range + ", got " + std::string(TypeName(v)) + " " + Quote(v);
   return false;
+}
+
+int JsonToIntOrThrow(const json& v, const std::string& what, int64_t min, int64_t max) {
+  min = std::max<int64_t>(min, std::numeric_limits<int>::min());
+  max = std::min<int64_t>(max, std::numeric_limits<int>::max());
+  int64_t x = 0;
+  std::string why;
+  if (!JsonToInt64(v, min, max, &x, &why)) throw std::domain_error(what + " " + why);
+  return static_cast<int>(x);
+}
+
+int IntFieldOr(const json& j, const std::string& key, int fallback, int64_t min, int64_t max) {
+  if (!j.is_object() || !j.contains(key)) return fallback;
+  return JsonToIntOrThrow(j.at(key), "\"" + key + "\"", min, max);
+}
+
+std::vector<int> IntArrayFieldOr(const json& j, const std::string& key) {
+  std::vector<int> out;
+  if (!j.is_object() || !j.contains(key)) return out;
+  const json& a = j.at(key);
+  if (!a.is_array()) throw std::domain_error("\"" + key + "\" must be an array of integers, got " + TypeName(a));
+  out.reserve(a.size());
+  for (size_t i = 0; i < a.size(); ++i) out.push_back(JsonToIntOrThrow(a[i], "\"" + key + "\"[" + std::to_string(i) + "]"));
+  return out;
 }
 
 JsonFields::JsonFields(const json& j, std::string file, std::string pointer)

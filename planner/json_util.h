@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <string>
 #include <vector>
@@ -99,6 +100,18 @@ Error SchemaError(const std::string& file, const std::string& pointer, const std
 
 // Exact integer of a JSON number within [min, max], or an explanation in *why.
 bool JsonToInt64(const nlohmann::json& v, int64_t min, int64_t max, int64_t* out, std::string* why);
+
+// An integer field of a record reader (trials.jsonl, grasps.json, planned.json) that falls back
+// to `fallback` when the key is absent: an exact integer in [min, max], or it throws
+// std::domain_error naming the key. (j.value(key, 0) would static_cast a float such as 9e55 to
+// int, which is undefined behaviour; the trials fuzzer found it.)
+int IntFieldOr(const nlohmann::json& j, const std::string& key, int fallback,
+               int64_t min = std::numeric_limits<int>::min(), int64_t max = std::numeric_limits<int>::max());
+// The same for one array element or a bare value, `what` naming it in the message.
+int JsonToIntOrThrow(const nlohmann::json& v, const std::string& what,
+                     int64_t min = std::numeric_limits<int>::min(), int64_t max = std::numeric_limits<int>::max());
+// An array of such integers; absent gives an empty vector.
+std::vector<int> IntArrayFieldOr(const nlohmann::json& j, const std::string& key);
 
 // [x, y, z] of finite numbers. A wrong shape or type gives `code` (the caller's file kind);
 // a non-finite value gives kNonFiniteValue. `where` names the field in the message.

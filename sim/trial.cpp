@@ -1,5 +1,7 @@
 #include "sim/trial.h"
 
+#include "planner/json_util.h"
+
 namespace graspcheck {
 
 namespace {
@@ -126,8 +128,8 @@ ProtocolResult ProtocolResultFromJson(const nlohmann::json& j) {
   r.max_rotation = j.value("max_rotation", 0.0);
   r.time_to_slip = j.value("time_to_slip", -1.0);
   r.sim_time = j.value("sim_time", 0.0);
-  r.steps = j.value("steps", 0);
-  r.contact_count = j.value("contact_count", std::vector<int>{});
+  r.steps = IntFieldOr(j, "steps", 0, 0);
+  r.contact_count = IntArrayFieldOr(j, "contact_count");
   r.sample_period = j.value("sample_period", 0.0);
   r.breaking_wrench = j.value("breaking_wrench", std::vector<double>{});
   r.sub_outcomes = j.value("sub_outcomes", std::vector<std::string>{});
@@ -136,7 +138,7 @@ ProtocolResult ProtocolResultFromJson(const nlohmann::json& j) {
   r.closing_translation = j.value("closing_translation", -1.0);
   r.closing_rotation = j.value("closing_rotation", -1.0);
   r.start_overlap = j.value("start_overlap", 0.0);
-  r.start_overlap_pairs = j.value("start_overlap_pairs", 0);
+  r.start_overlap_pairs = IntFieldOr(j, "start_overlap_pairs", 0, 0);
   return r;
 }
 
@@ -144,8 +146,8 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   TrialRecord r;
   r.object = j.value("object", "");
   r.gripper = j.value("gripper", "");
-  r.grasp_id = j.value("grasp_id", 0);
-  r.component = j.value("component", -1);
+  r.grasp_id = IntFieldOr(j, "grasp_id", 0);
+  r.component = IntFieldOr(j, "component", -1, -1);
   r.predicted_force_closure = j.value("predicted_force_closure", false);
   if (j.contains("X_OG") && j.at("X_OG").is_array() && j.at("X_OG").size() == 7) {
     std::array<double, 7> x{};

@@ -129,11 +129,15 @@ nlohmann::json MeshToJson(const TriangleMesh& m) {
   return {{"vertices", v}, {"triangles", t}};
 }
 
-TriangleMesh MeshFromJson(const nlohmann::json& j) {  // throws nlohmann::json::exception
+TriangleMesh MeshFromJson(const nlohmann::json& j) {  // throws nlohmann::json::exception or std::domain_error
   TriangleMesh m;
   for (const auto& p : j.at("vertices"))
     m.vertices.emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
-  for (const auto& f : j.at("triangles")) m.triangles.emplace_back(f.at(0).get<int>(), f.at(1).get<int>(), f.at(2).get<int>());
+  const int64_t last = static_cast<int64_t>(m.vertices.size()) - 1;
+  for (const auto& f : j.at("triangles"))
+    m.triangles.emplace_back(JsonToIntOrThrow(f.at(0), "triangle index", 0, last),
+                             JsonToIntOrThrow(f.at(1), "triangle index", 0, last),
+                             JsonToIntOrThrow(f.at(2), "triangle index", 0, last));
   return m;
 }
 
@@ -172,10 +176,10 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
   auto parsed = ParseJsonText(*text, path);
   if (!parsed) return stale(parsed.error().message);
   const nlohmann::json& j = *parsed;
-  if (!j.is_object() || j.value("format", 0) != kPlannedFormat) return stale("not a stored plan");
+  if (!j.is_object() || !j.contains("format") || j["format"] != kPlannedFormat) return stale("not a stored plan");
   auto problem = LoadUnitProblem(unit);
   if (!problem) return problem.error();
-  if (j.value("mesh_hash", "") != problem->mesh_hash) return stale("the mesh changed since it was planned");
+  if (!j.contains("mesh_hash") || j["mesh_hash"] != problem->mesh_hash) return stale("the mesh changed since it was planned");
   auto state = std::make_shared<UnitState>();
   state->problem = std::move(*problem);
   PlannedUnit pu;
@@ -194,7 +198,7 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
       ConvexPiece piece;
       piece.hull_O = MeshFromJson(pj.at("hull_O"));
       piece.volume = pj.at("volume").get<double>();
-      piece.component = pj.at("component").get<int>();
+      piece.component = JsonToIntOrThrow(pj.at("component"), "component", -1);
       state->sim_object.shape.pieces.push_back(std::move(piece));
     }
     state->sim_object.shape.mesh_volume = shape.at("mesh_volume").get<double>();
@@ -207,7 +211,7 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
     auto info = UnitResultFromJson(j.at("info"));
     if (!info) return stale(info.error().message);
     pu.info = std::move(*info);
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {  // nlohmann type errors, JsonToIntOrThrow's domain_error
     return stale(e.what());
   }
   if (auto s = CompleteUnitState(suite, unit, state.get(), &pu); !s) return s.error();

@@ -50,7 +50,7 @@ Expected<TrialsJournal> ReadTrialsJournal(const std::string& path) {
                        where + ": not a JSON trial record (only the last line of a journal may be torn)");
     try {
       journal.records.push_back(TrialRecordFromJson(j));
-    } catch (const nlohmann::json::exception& e) {
+    } catch (const std::exception& e) {  // nlohmann type errors, IntFieldOr's domain_error
       return MakeError(ErrorCode::kUnreadableFormat, where + ": a trial record field has the wrong type (" +
                                                          std::string(e.what()) + ")");
     }

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -18,6 +20,7 @@
 #include "planner/mesh_io.h"
 #include "planner/scene_io.h"
 #include "planner/urdf_parse.h"
+#include "validation/trials_jsonl.h"
 
 namespace graspcheck {
 namespace {
@@ -452,6 +455,51 @@ TEST(HostileJson, IntegersAreExact) {
   EXPECT_EQ(v, 4294967297ull);
   EXPECT_TRUE(seed_of("9223372036854775807", &v).ok());
   EXPECT_EQ(v, 9223372036854775807ull);
+}
+
+// A record reader's integer field (trials.jsonl, grasps.json, planned.json) is an exact integer
+// in range: a float such as 9e55 used to reach a static_cast to int (undefined behaviour, the
+// trials fuzzer's finding kept in tests/fuzz/regressions/trials).
+TEST(HostileJson, RecordIntegersAreExactOrNamed) {
+  const json j = json::parse(R"({"steps": 9e55, "ok": 1e3, "neg": -2, "frac": 2.5, "text": "7",
+                                 "counts": [8, 89999999999999999999999999999999999999999999999999999999, 8]})");
+  EXPECT_EQ(IntFieldOr(j, "absent", -1), -1);
+  EXPECT_EQ(IntFieldOr(j, "ok", 0), 1000);
+  EXPECT_EQ(IntFieldOr(j, "neg", 0), -2);
+  for (const char* key : {"steps", "frac", "text"}) {
+    try {
+      IntFieldOr(j, key, 0);
+      ADD_FAILURE() << key << " was read as an integer";
+    } catch (const std::domain_error& e) {
+      EXPECT_TRUE(Contains(e.what(), std::string("\"") + key + "\" must be an integer in")) << e.what();
+    }
+  }
+  EXPECT_THROW(IntFieldOr(j, "neg", 0, 0), std::domain_error);  // below the field's minimum
+  EXPECT_THROW(IntArrayFieldOr(j, "counts"), std::domain_error);
+  EXPECT_THROW(IntArrayFieldOr(j, "ok"), std::domain_error);  // not an array
+  EXPECT_TRUE(IntArrayFieldOr(j, "absent").empty());
+  EXPECT_EQ(IntArrayFieldOr(json::parse(R"({"c": [0, 4, 8]})"), "c"), (std::vector<int>{0, 4, 8}));
+
+  // Through the readers: a trial line whose contact count overflows is the line's named error,
+  // and so is a grasp whose id does.
+  Dir d;
+  const auto trials = ReadTrialsJsonl(
+      d.File("trials.jsonl", R"({"object": "box", "protocols": [{"protocol": "close", "contact_count": [8, 9e55]}]})"
+                             "\n"));
+  ASSERT_FALSE(trials.ok());
+  EXPECT_EQ(trials.error().code, ErrorCode::kUnreadableFormat);
+  EXPECT_TRUE(Contains(trials.error().message, "trials.jsonl:1: a trial record field has the wrong type"))
+      << trials.error().message;
+  EXPECT_TRUE(Contains(trials.error().message, "\"contact_count\"[1] must be an integer")) << trials.error().message;
+  const auto whole = ReadTrialsJsonl(d.File("whole.jsonl", R"({"object": "box", "grasp_id": 3, "protocols": [{"steps": 77}]})"
+                                                           "\n"));
+  ASSERT_TRUE(whole.ok()) << whole.error().ToString();
+  ASSERT_EQ(whole->size(), 1u);
+  EXPECT_EQ((*whole)[0].grasp_id, 3);
+  EXPECT_EQ((*whole)[0].protocols.at(0).steps, 77);
+  const auto grasp = CandidateFromJson(json::parse(R"({"id": 1e300, "X_OG": [0, 0, 0, 1, 0, 0, 0]})"));
+  ASSERT_FALSE(grasp.ok());
+  EXPECT_TRUE(Contains(grasp.error().message, "\"id\" must be an integer in")) << grasp.error().message;
 }
 
 TEST(HostileJson, UnknownKeysAndRangesAreNamed) {
