@@ -24,6 +24,8 @@ const char* ErrorCodeName(ErrorCode code) {
     case ErrorCode::kLimitExceeded: return "limit_exceeded";
     case ErrorCode::kInternal: return "internal";
     case ErrorCode::kInvalidPreset: return "invalid_preset";
+    case ErrorCode::kGripForceAboveEffort: return "grip_force_above_effort";
+    case ErrorCode::kUrdfNotProfile: return "urdf_not_profile";
   }
   return "unknown";
 }
@@ -36,7 +38,8 @@ const std::vector<ErrorCode>& AllErrorCodes() {
       ErrorCode::kInvalidArgument,  ErrorCode::kInvalidScene,     ErrorCode::kGripperTooSmall,
       ErrorCode::kNoGrasp,          ErrorCode::kSimulationFailed, ErrorCode::kRenderFailed,
       ErrorCode::kIoError,          ErrorCode::kSchemaViolation,  ErrorCode::kLimitExceeded,
-      ErrorCode::kInternal,         ErrorCode::kInvalidPreset};
+      ErrorCode::kInternal,         ErrorCode::kInvalidPreset,    ErrorCode::kGripForceAboveEffort,
+      ErrorCode::kUrdfNotProfile};
   return all;
 }
 
@@ -44,7 +47,9 @@ int ExitCodeFor(ErrorCode code) {
   switch (code) {
     case ErrorCode::kInvalidArgument:
     case ErrorCode::kSchemaViolation:
-    case ErrorCode::kLimitExceeded: return 2;
+    case ErrorCode::kLimitExceeded:
+    case ErrorCode::kGripForceAboveEffort:
+    case ErrorCode::kUrdfNotProfile: return 2;
     case ErrorCode::kGripperTooSmall:
     case ErrorCode::kNoGrasp: return 1;
     case ErrorCode::kIoError: return 4;

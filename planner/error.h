@@ -30,6 +30,8 @@ enum class ErrorCode {
   kLimitExceeded,     // an input or a request is beyond a documented resource limit (docs/errors.md)
   kInternal,          // a broken internal invariant reached the API boundary
   kInvalidPreset,     // a protocol preset file is malformed (unknown field, wrong type, out of range)
+  kGripForceAboveEffort,  // a profile's grip force is more than a finger joint's effort limit can give
+  kUrdfNotProfile,        // a URDF was given where a gripper profile (JSON) was expected
 };
 
 // Stable lower-case name, used in JSON output and CLI messages.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -304,6 +305,40 @@ void ApplyMimic(const GripperModel& model, GripperConfiguration* q) {
   for (int i = 0; i < model.num_joints(); ++i) {
     if (model.joints[i].mimic_of >= 0) (*q)[i] = MimicValue(model, source, i, 0);
   }
+}
+
+Eigen::Vector3d PadCentre(const GripperModel& m, const std::vector<int>& pads, const GripperConfiguration& q) {
+  const std::vector<Eigen::Isometry3d> X_GL = ComputeLinkPoses(m, q);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  long n = 0;
+  for (int l : pads)
+    for (const LinkGeometry& g : m.links[l].collisions)
+      for (const Eigen::Vector3d& v : g.mesh_Geo.vertices) {
+        sum += X_GL[l] * (g.X_LGeo * v);
+        ++n;
+      }
+  return n ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(X_GL[pads.front()].translation());
+}
+
+double PadForceFromEffort(const GripperModel& model, int finger, std::string* joint) {
+  const FingerSpec& spec = model.profile.fingers[finger];
+  int ji = spec.joint_index;
+  if (!(model.joints[ji].effort > 0) && model.joints[ji].mimic_of >= 0) ji = DriverOf(model, ji).joint;
+  const GripperJoint& j = model.joints[ji];
+  if (joint) *joint = j.name;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!(j.effort > 0)) return kInf;
+  if (j.type == GripperJoint::Type::kPrismatic) return j.effort;
+  // N m over the lever arm: the closed pads' distance from the finger joint's axis.
+  const GripperJoint& own = model.joints[spec.joint_index];
+  const GripperConfiguration q = ClosedConfiguration(model);
+  const std::vector<Eigen::Isometry3d> X_GL = ComputeLinkPoses(model, q);
+  const Eigen::Isometry3d X_GJ = X_GL[own.parent_link] * own.X_PJ;
+  const Eigen::Vector3d axis_G = X_GJ.linear() * own.axis_J;
+  const Eigen::Vector3d r = PadCentre(model, spec.pad_link_indices, q) - X_GJ.translation();
+  const double lever = (r - r.dot(axis_G) * axis_G).norm();
+  constexpr double kMinLever = 1e-4;  // m: a pad on the axis gets no force from the torque
+  return lever > kMinLever ? j.effort / lever : kInf;
 }
 
 GripperConfiguration OpenConfiguration(const GripperModel& model) { return LimitConfiguration(model, false); }

@@ -150,6 +150,16 @@ std::vector<LinkageClosure> FindLinkageClosures(const GripperModel& model);
 // pad_link_indices resolved.
 void ResolveFingerChains(GripperModel* model);
 
+// Centroid of the pad links' collision vertices in the palm frame at configuration q.
+Eigen::Vector3d PadCentre(const GripperModel& model, const std::vector<int>& pads, const GripperConfiguration& q);
+
+// The largest pad force (N) that finger `finger`'s joint effort limit can give: the effort of
+// the joint that moves the finger (its own <limit effort>, else its mimic driver's), which is the
+// force for a prismatic joint; a revolute effort (N m) is divided by the pad's distance from the
+// joint axis at the closed configuration. +infinity when no effort is given (0) or the pads sit
+// on the axis. *joint (optional) names the joint whose effort it is.
+double PadForceFromEffort(const GripperModel& model, int finger, std::string* joint = nullptr);
+
 // Fully open and fully closed configurations (every finger at its open / closed limit).
 GripperConfiguration OpenConfiguration(const GripperModel& model);
 GripperConfiguration ClosedConfiguration(const GripperModel& model);

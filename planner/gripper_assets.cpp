@@ -308,14 +308,16 @@ Json CorpusHandProfile(const std::string& name, const std::string& comment, cons
 
 // The real Franka hand (franka_description).
 void FrankaHand(std::map<std::string, std::string>* files) {
-  const Json p = CorpusHandProfile(
+  Json p = CorpusHandProfile(
       "franka_hand",
       "Franka Emika hand from ../shared/corpus/grippers/franka_hand (franka_ros 0.6.0, not copied). "
-      "Its URDF has no <inertial>: links get the documented fallback inertia.",
+      "Its URDF has no <inertial>: links get the documented fallback inertia. joint_effort: the URDF's finger "
+      "effort is 20 N, the hand's datasheet continuous grasping force is 70 N (docs/gripper_profile.md).",
       "package://franka_description/robots/hand.urdf", "franka_hand", "panda_hand",
       Json::array({Finger("panda_finger_joint1", -1, {"panda_leftfinger"}),
                    Finger("panda_finger_joint2", -1, {"panda_rightfinger"})}),
       0.08);
+  p["joint_effort"] = {{"panda_finger_joint1", 70}, {"panda_finger_joint2", 70}};
   (*files)["grippers/franka_hand.profile.json"] = ProfileText(p);
 }
 

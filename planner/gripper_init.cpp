@@ -127,20 +127,6 @@ std::string RelativeTo(const fs::path& p, const fs::path& dir) {
   return ec || rel.empty() ? fs::absolute(p).lexically_normal().string() : rel.string();
 }
 
-// Centroid of a link's collision vertices in the palm frame at configuration q.
-Eigen::Vector3d PadCentre(const GripperModel& m, const std::vector<int>& pads, const GripperConfiguration& q) {
-  const std::vector<Eigen::Isometry3d> X_GL = ComputeLinkPoses(m, q);
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  long n = 0;
-  for (int l : pads)
-    for (const LinkGeometry& g : m.links[l].collisions)
-      for (const Eigen::Vector3d& v : g.mesh_Geo.vertices) {
-        sum += X_GL[l] * (g.X_LGeo * v);
-        ++n;
-      }
-  return n ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(X_GL[pads.front()].translation());
-}
-
 // Every finger at fraction s of its range (0 lower end, 1 upper end), finger `only` at `s_only`.
 GripperConfiguration At(const GripperModel& m, double s, int only = -1, double s_only = 0) {
   GripperConfiguration q = GripperConfiguration::Zero(m.num_joints());
@@ -271,6 +257,7 @@ Expected<GripperProfileGuess> GuessGripperProfile(const std::string& urdf_path, 
     p["name"] = "guess";
     p["urdf"] = "";
     p["palm_link"] = palm;
+    p["max_grip_force"] = 1e-300;  // a placeholder under any effort limit: the guess's comes from the efforts
     for (size_t k = 0; k < joints.size(); ++k)
       p["fingers"].push_back({{"joint", joints[k]}, {"close_direction", signs[k]}, {"pad_links", branches[joints[k]].pads}});
     return p;
@@ -391,19 +378,10 @@ Expected<GripperProfileGuess> GuessGripperProfile(const std::string& urdf_path, 
   double grip = GripperProfile{}.max_grip_force;
   std::string grip_why = "the default";
   for (int f = 0; f < n; ++f) {
-    const GripperJoint& j = model->joints[DriverOf(*model, model->profile.fingers[f].joint_index).joint];
-    if (!(j.effort > 0)) continue;
-    double force = j.effort;  // N (prismatic)
-    if (j.type != GripperJoint::Type::kPrismatic) {
-      // N m at the joint over the pad's lever arm: the pad's distance from the joint axis.
-      const std::vector<Eigen::Isometry3d> X_GL = ComputeLinkPoses(*model, q_closed);
-      const Eigen::Isometry3d X_GJ = X_GL[j.parent_link] * j.X_PJ;
-      const Eigen::Vector3d axis_G = X_GJ.linear() * j.axis_J;
-      const Eigen::Vector3d r = PadCentre(*model, model->profile.fingers[f].pad_link_indices, q_closed) - X_GJ.translation();
-      const double lever = (r - r.dot(axis_G) * axis_G).norm();
-      if (lever > 1e-4) force = j.effort / lever;
-    }
+    std::string joint;
+    const double force = PadForceFromEffort(*model, f, &joint);
     if (force < grip) {
+      const GripperJoint& j = model->joints[model->FindJoint(joint)];
       grip = force;
       grip_why = "joint '" + j.name + "''s URDF effort " + Fmt("%.3g", j.effort) +
                  (j.type == GripperJoint::Type::kPrismatic ? " N" : " N m at its pad's lever arm");
@@ -427,7 +405,7 @@ Expected<GripperProfileGuess> GuessGripperProfile(const std::string& urdf_path, 
   out["fingers"] = p["fingers"];
   out["approach_axis"] = Vec(approach);
   out["closing_axis"] = Vec(closing);
-  out["max_grip_force"] = std::round(grip * 1000) / 1000;
+  out["max_grip_force"] = std::floor(grip * 1000) / 1000;  // down: never above what the effort gives
   out["friction"] = GripperProfile{}.friction;
   out["pregrasp_distance"] = GripperProfile{}.pregrasp_distance;
   out["max_opening"] = std::round(opening * 1e5) / 1e5;

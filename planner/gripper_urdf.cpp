@@ -8,6 +8,7 @@
 //   inertia of a 1 cm cube at its origin.
 // - A visual mesh that is missing or unreadable is replaced by the link's collision geometry.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -112,6 +113,9 @@ struct ProfileFile {
   // Independent finger joints closed synchronously, as the gripper's controller does (the
   // WSG-50's two jaws): applied at load by CoupleFingers (docs/gripper_profile.md).
   bool coupled_fingers = false;
+  // Effort limits that replace the URDF's <limit effort> of the named joints (N or N m): for a
+  // URDF whose effort is not the hardware's (docs/gripper_profile.md).
+  std::map<std::string, double> joint_effort;
 };
 
 Error ProfileError(const std::string& path, const std::string& what) {
@@ -135,6 +139,16 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
   if (!text.ok()) {
     return MakeError(text.error().code, "gripper profile '" + path + "' cannot be read: " + text.error().message);
   }
+  // A URDF (XML) given where the profile (JSON) belongs: name it, and say how to get a profile.
+  {
+    const std::string& t = text.value();
+    size_t i = t.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a UTF-8 byte order mark
+    while (i < t.size() && std::isspace(static_cast<unsigned char>(t[i]))) ++i;
+    if (i < t.size() && t[i] == '<')
+      return MakeError(ErrorCode::kUrdfNotProfile,
+                       "'" + path + "' is XML (a URDF?), not a gripper profile: a profile is a JSON file that names its URDF "
+                       "(docs/gripper_profile.md); write one with `graspcheck gripper init " + path + "`");
+  }
   Expected<json> parsed = ParseJsonText(text.value(), "gripper profile '" + path + "'", ErrorCode::kInvalidProfile);
   if (!parsed.ok()) return parsed.error();
   const json& j = *parsed;
@@ -142,7 +156,7 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
   static const std::set<std::string> kKnown = {
       "name", "urdf", "package_paths", "palm_link", "fingers", "approach_axis", "closing_axis",
       "max_grip_force", "friction", "pregrasp_distance", "max_opening", "fallback_density", "coupled_fingers",
-      "comment"};
+      "joint_effort", "comment"};
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (!kKnown.count(it.key())) return ProfileError(path, "unknown key '" + it.key() + "'");
   }
@@ -187,6 +201,14 @@ Expected<ProfileFile> ParseProfile(const std::string& path) {
   if (j.contains("coupled_fingers")) {
     if (!j["coupled_fingers"].is_boolean()) return ProfileError(path, "'coupled_fingers' must be true or false");
     out.coupled_fingers = j["coupled_fingers"].get<bool>();
+  }
+  if (j.contains("joint_effort")) {
+    if (!j["joint_effort"].is_object()) return ProfileError(path, "'joint_effort' must be an object of joint name: effort");
+    for (auto it = j["joint_effort"].begin(); it != j["joint_effort"].end(); ++it) {
+      if (!it.value().is_number() || !std::isfinite(it.value().get<double>()) || !(it.value().get<double>() > 0))
+        return ProfileError(path, "'joint_effort' of '" + it.key() + "' must be a number > 0 (N or N m)");
+      out.joint_effort[it.key()] = it.value().get<double>();
+    }
   }
   if (j.contains("package_paths")) {
     if (!j["package_paths"].is_array()) return ProfileError(path, "'package_paths' must be an array of strings");
@@ -612,6 +634,11 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
     if (!std::isfinite(joint.mimic_multiplier) || !std::isfinite(joint.mimic_offset))
       return MakeError(ErrorCode::kInvalidUrdf, "joint '" + joint.name + "': non-finite mimic multiplier or offset");
   }
+  for (const auto& [name, effort] : parsed->joint_effort) {
+    const int ji = model.FindJoint(name);
+    if (ji < 0) return ProfileError(profile_path, "joint_effort names '" + name + "', not a joint of " + profile.urdf_path);
+    model.joints[ji].effort = effort;
+  }
   for (int i = 0; i < model.num_joints(); ++i) {  // no mimic cycles
     int k = i;
     for (int steps = 0; k >= 0; ++steps) {
@@ -669,6 +696,23 @@ Expected<GripperModel> LoadGripper(const std::string& name_or_path) {
     }
   }
   ResolveFingerChains(&model);
+  // The grip force each finger must give, against what its joint's effort limit can give.
+  for (int f = 0; f < static_cast<int>(profile.fingers.size()); ++f) {
+    std::string joint;
+    const double limit = PadForceFromEffort(model, f, &joint);
+    constexpr double kRounding = 1e-9;  // relative: the profile's and the URDF's decimals
+    if (profile.max_grip_force > limit * (1 + kRounding)) {
+      const GripperJoint& jt = model.joints[model.FindJoint(joint)];
+      const bool prismatic = jt.type == GripperJoint::Type::kPrismatic;
+      return MakeError(ErrorCode::kGripForceAboveEffort,
+                       "gripper profile '" + profile_path + Fmt("': max_grip_force %g N is more than finger ", profile.max_grip_force) +
+                           std::to_string(f + 1) + "'s joint '" + joint + Fmt("' can give: %.4g N at its pads, from an effort limit of %g", limit, jt.effort) +
+                           (prismatic ? " N" : " N m") +
+                           (parsed->joint_effort.count(joint) ? " (the profile's joint_effort)" : " (the URDF's <limit effort>)") +
+                           "; lower max_grip_force, or give the hardware's limit in the profile's joint_effort "
+                           "(docs/gripper_profile.md)");
+    }
+  }
   if (std::fabs(profile.approach_G.dot(profile.closing_G)) > 1e-6)
     model.warnings.push_back("profile: approach_axis and closing_axis are not perpendicular");
   return model;

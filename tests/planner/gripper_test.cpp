@@ -108,13 +108,13 @@ const char* kTestUrdf = R"(<?xml version="1.0"?>
     <origin xyz="0 0 0.1" rpy="0 0 1.5707963267948966"/></joint>
   <joint name="j1" type="revolute"><parent link="palm"/><child link="finger1"/>
     <origin xyz="0.05 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="5" velocity="2"/></joint>
+    <limit lower="-1" upper="1" effort="50" velocity="2"/></joint>
   <joint name="j2" type="prismatic"><parent link="finger1"/><child link="tip1"/>
     <origin xyz="0 0 0.08" rpy="0 0 0"/><axis xyz="1 0 0"/>
     <limit lower="0" upper="0.02" effort="10" velocity="0.1"/></joint>
   <joint name="j3" type="revolute"><parent link="palm"/><child link="finger2"/>
     <origin xyz="-0.05 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="5" velocity="2"/>
+    <limit lower="-1" upper="1" effort="50" velocity="2"/>
     <mimic joint="j1" multiplier="-1" offset="0.1"/></joint>
 </robot>
 )";
@@ -185,7 +185,7 @@ TEST(GripperKinematics, LimitsInertiaGeometryAndFallbacks) {
   EXPECT_EQ(j1.type, GripperJoint::Type::kRevolute);
   EXPECT_EQ(j1.lower, -1);
   EXPECT_EQ(j1.upper, 1);
-  EXPECT_EQ(j1.effort, 5);
+  EXPECT_EQ(j1.effort, 50);
   EXPECT_EQ(j1.velocity, 2);
   const GripperJoint& j2 = model->joints[model->FindJoint("j2")];
   EXPECT_EQ(j2.type, GripperJoint::Type::kPrismatic);
@@ -247,7 +247,7 @@ TEST(GripperKinematics, OpenCollisionMeshIsReportedNotRejected) {
   dir.Write("o.urdf", R"(<robot name="o"><link name="palm"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
     <link name="f"><collision><geometry><mesh filename="open.obj"/></geometry></collision></link>
     <joint name="j1" type="prismatic"><parent link="palm"/><child link="f"/><axis xyz="0 1 0"/>
-    <limit lower="0" upper="0.04" effort="1" velocity="1"/></joint></robot>)");
+    <limit lower="0" upper="0.04" effort="70" velocity="1"/></joint></robot>)");
   auto model = LoadGripper(dir.Write("o.json", Profile("o.urdf", "palm", R"([{"joint": "j1", "close_direction": -1, "pad_links": ["f"]}])")));
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   bool warned = false;
@@ -546,7 +546,7 @@ TEST(FrankaHand, LoadsWithFallbackInertiaAndFingerLimits) {
     EXPECT_EQ(model->joints[j].type, GripperJoint::Type::kPrismatic);
     EXPECT_EQ(model->joints[j].lower, 0.0);
     EXPECT_EQ(model->joints[j].upper, 0.04);
-    EXPECT_EQ(model->joints[j].effort, 20);
+    EXPECT_EQ(model->joints[j].effort, 70);  // the profile's joint_effort; hand.urdf says 20 (docs/gripper_profile.md)
     EXPECT_EQ(model->joints[j].velocity, 0.2);
   }
   EXPECT_EQ(model->joints[model->FindJoint("panda_finger_joint2")].mimic_of, model->FindJoint("panda_finger_joint1"));
@@ -733,6 +733,69 @@ TEST(GripperErrors, EveryMalformedInputIsANamedError) {
     <limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>)");
   expect(Profile("m.urdf", "palm", R"([{"joint": "j1", "close_direction": 1, "pad_links": ["f"]}])"),
          ErrorCode::kFileNotFound, "gone.stl");
+}
+
+// A profile asking more grip force than a finger joint's effort limit gives is a named error:
+// a prismatic effort is the force; a revolute effort over the pads' lever arm (here 2 N m at
+// 0.1 m: 20 N). The profile's joint_effort states the hardware's limit instead of the URDF's.
+TEST(GripperErrors, GripForceAboveTheEffortLimitIsNamed) {
+  TempDir dir;
+  dir.Write("e.urdf", R"(<robot name="e"><link name="palm"><collision><geometry><box size="0.1 0.1 0.02"/></geometry></collision></link>
+    <link name="slider"><collision><origin xyz="0 0 0.05"/><geometry><box size="0.02 0.004 0.02"/></geometry></collision></link>
+    <link name="arm"><collision><origin xyz="0 0 0.1"/><geometry><box size="0.02 0.004 0.02"/></geometry></collision></link>
+    <joint name="slide" type="prismatic"><parent link="palm"/><child link="slider"/><origin xyz="0 0.03 0"/><axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" effort="20" velocity="0.2"/></joint>
+    <joint name="turn" type="revolute"><parent link="palm"/><child link="arm"/><origin xyz="0 -0.03 0"/><axis xyz="1 0 0"/>
+    <limit lower="0" upper="0.5" effort="2" velocity="1"/></joint></robot>)");
+  const std::string fingers = R"([{"joint": "slide", "close_direction": -1, "pad_links": ["slider"]},
+                                  {"joint": "turn", "close_direction": 1, "pad_links": ["arm"]}])";
+  auto load = [&](const std::string& extra) { return LoadGripper(dir.Write("e.profile.json", Profile("e.urdf", "palm", fingers, extra))); };
+  auto ok = load(R"(, "max_grip_force": 19.9)");
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+  EXPECT_DOUBLE_EQ(PadForceFromEffort(*ok, 0), 20);        // N, the prismatic effort
+  EXPECT_NEAR(PadForceFromEffort(*ok, 1), 20, 1e-9);      // 2 N m / 0.1 m
+  auto r = load(R"(, "max_grip_force": 70)");              // the default would be 70 too
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kGripForceAboveEffort) << r.error().ToString();
+  EXPECT_EQ(ExitCodeFor(r.error().code), 2);
+  EXPECT_NE(r.error().message.find("joint 'slide'"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("effort limit of 20 N"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("joint_effort"), std::string::npos) << r.error().message;
+  // The revolute finger alone over its limit: 25 N against 20 N from 2 N m at 0.1 m.
+  r = load(R"(, "max_grip_force": 25, "joint_effort": {"slide": 70})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kGripForceAboveEffort);
+  EXPECT_NE(r.error().message.find("joint 'turn'"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("2 N m"), std::string::npos) << r.error().message;
+  // joint_effort replaces the URDF's effort; a name that is no joint, or a bad value, is a profile error.
+  ok = load(R"(, "max_grip_force": 70, "joint_effort": {"slide": 70, "turn": 7})");
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+  EXPECT_EQ(ok->joints[ok->FindJoint("slide")].effort, 70);
+  EXPECT_NEAR(PadForceFromEffort(*ok, 1), 70, 1e-9);
+  r = load(R"(, "joint_effort": {"slid": 70})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidProfile);
+  EXPECT_NE(r.error().message.find("'slid'"), std::string::npos) << r.error().message;
+  r = load(R"(, "joint_effort": {"slide": 0})");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidProfile);
+}
+
+// A URDF (XML) given where a profile (JSON) belongs is named as such, not a JSON parse error.
+TEST(GripperErrors, AUrdfGivenForAProfileIsNamed) {
+  TempDir dir;
+  const std::string urdf = dir.Write("hand/test_hand.urdf", kTestUrdf);
+  for (const std::string& path : {urdf, dir.Write("hand/hand.json", std::string("\xEF\xBB\xBF  \n") + kTestUrdf)}) {
+    auto r = LoadGripper(path);
+    ASSERT_FALSE(r.ok()) << path;
+    EXPECT_EQ(r.error().code, ErrorCode::kUrdfNotProfile) << r.error().ToString();
+    EXPECT_EQ(ExitCodeFor(r.error().code), 2);
+    EXPECT_NE(r.error().message.find("graspcheck gripper init " + path), std::string::npos) << r.error().message;
+  }
+  // Broken JSON stays a profile error.
+  auto r = LoadGripper(dir.Write("hand/broken.profile.json", "{\"urdf\": "));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidProfile);
 }
 
 TEST(GripperPackages, ResolvesPackageUrisFromEnvironmentSearchPaths) {
