@@ -12,13 +12,6 @@ using Eigen::Vector3d;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Gaussian from two uniform draws (Box-Muller), portable bit for bit given the draws.
-double Gaussian(std::mt19937_64* rng) {
-  const double u1 = 1.0 - UnitDouble((*rng)());  // (0, 1]
-  const double u2 = UnitDouble((*rng)());
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
-}
-
 Vector3d AnyPerpendicular(const Vector3d& n) {
   const Vector3d a = std::abs(n.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
   return n.cross(a).normalized();
@@ -27,6 +20,12 @@ Vector3d AnyPerpendicular(const Vector3d& n) {
 }  // namespace
 
 double UnitDouble(uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+
+double Gaussian(std::mt19937_64* rng) {
+  const double u1 = 1.0 - UnitDouble((*rng)());  // (0, 1]
+  const double u2 = UnitDouble((*rng)());
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+}
 
 uint64_t MixSeed(uint64_t seed, uint64_t id) {
   uint64_t z = seed + 0x9E3779B97F4A7C15ull * (id + 1);

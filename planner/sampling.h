@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,6 +55,8 @@ GraspFrame SampleGraspFrame(const MassProperties& mass, const PrincipalExtent& e
 
 // Uniform double in [0, 1) from a 64-bit draw (53 bits), portable bit for bit.
 double UnitDouble(uint64_t bits);
+// Standard normal from two draws (Box-Muller), portable bit for bit given the draws.
+double Gaussian(std::mt19937_64* rng);
 // SplitMix64 step: decorrelates (seed, id) into a generator seed.
 uint64_t MixSeed(uint64_t seed, uint64_t id);
 

@@ -14,7 +14,7 @@ const std::vector<IntSetting>& AllIntSettings() {
   static const std::vector<IntSetting> rows = {
       kCandidates, kSeed,  kEdges,       kThreads,          kMaxParts,  kSeeds,       kSolverIterations,
       kJobs,       kGraspsPerObject,    kGrasps,          kImageWidth, kImageHeight, kBootstrapSamples,
-      kReliabilityBins, kWidth, kHeight, kSupersample, kMaxRenderPixels, kSamples, kCompression, kColumns, kCellWidth, kWrenchDirections};
+      kReliabilityBins, kWidth, kHeight, kSupersample, kMaxRenderPixels, kSamples, kCompression, kColumns, kCellWidth, kWrenchDirections, kPerturb};
   return rows;
 }
 
@@ -23,7 +23,9 @@ const std::vector<RealSetting>& AllRealSettings() {
   static const std::vector<RealSetting> rows = {kMu,       kPositionSigma, kPositionSigmaRel, kMaxStopShort,
                                                 kLambdaRel, kLambda,       kScale,            kTimeStep,
                                                 kDensity,  kMass,          kFriction,         kGripForce,
-                                                kProgressPeriod, kDpi,          kGravity6HoldTime, kShakeDuration};
+                                                kProgressPeriod, kDpi,          kGravity6HoldTime, kShakeDuration,
+                                                kPerturbSigmaTranslation, kPerturbSigmaRotation, kPerturbSigmaFriction,
+                                                kPerturbSigmaMass, kPerturbSigmaCom};
   return rows;
 }
 

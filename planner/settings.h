@@ -77,6 +77,19 @@ inline constexpr IntSetting kWrenchDirections{"wrench_directions", 24, 1, 1000, 
 inline constexpr RealSetting kGravity6HoldTime{"gravity6_hold_time", 0.5, 0.0, true, 60.0, "s", "gravity6 protocol: seconds per direction"};
 inline constexpr RealSetting kShakeDuration{"shake_duration", 0.5, 0.0, true, 60.0, "s", "shake protocol: seconds of shaking"};
 inline constexpr RealSetting kGripForce{"grip_force", 0.0, 0.0, true, 1e5, "N", "grip force per finger (not given: the profile's max_grip_force)"};
+// Soft labels (validation/perturb.h, docs/protocols.md "Soft labels"): each grasp is also
+// simulated `perturb` times under seeded perturbations of these sigmas (0: that one is off).
+inline constexpr IntSetting kPerturb{"perturb", 0, 0, 1000, "", "soft labels: perturbed samples per grasp (0: off)"};
+inline constexpr RealSetting kPerturbSigmaTranslation{"perturb_sigma_translation", 0.005, 0.0, false, 0.1, "m",
+                                                      "soft labels: palm position noise per axis (palm frame)"};
+inline constexpr RealSetting kPerturbSigmaRotation{"perturb_sigma_rotation", 0.04363323129985824, 0.0, false, 1.0, "rad",
+                                                   "soft labels: palm rotation-vector noise per axis (2.5 deg)"};
+inline constexpr RealSetting kPerturbSigmaFriction{"perturb_sigma_friction", 0.2, 0.0, false, 1.0, "",
+                                                   "soft labels: friction noise, share of mu"};
+inline constexpr RealSetting kPerturbSigmaMass{"perturb_sigma_mass", 0.1, 0.0, false, 0.5, "",
+                                               "soft labels: mass noise, share of the mass"};
+inline constexpr RealSetting kPerturbSigmaCom{"perturb_sigma_com", 0.002, 0.0, false, 0.1, "m",
+                                              "soft labels: centre-of-mass offset noise per axis (object frame)"};
 // Harness.
 inline constexpr IntSetting kJobs{"jobs", 1, 1, 256, "", "worker threads (results identical for any count)"};
 inline constexpr IntSetting kGraspsPerObject{"grasps_per_object", 8, 1, 100000, "", "trials per object x gripper at most"};

@@ -355,4 +355,35 @@ ProtocolCheck CheckFreeFall(const SimParams& base) {
   return c;
 }
 
+ProtocolCheck CheckDeterminism(const SimParams& base) {
+  ProtocolCheck c;
+  c.name = "determinism";
+  c.expected = "identical trial records (3 runs)";
+  SimParams p = base;
+  p.material.friction = 0.5;
+  p.material.mass_override = 0.3;
+  p.record_states = false;
+  const Eigen::Vector3d size(0.04, 0.05, 0.04);
+  auto jaw = MakeCalibrationJaw(20, 0.5);
+  auto a = MakeSimContext(jaw, MakeBoxObject(size), p), b = MakeSimContext(jaw, MakeBoxObject(size), p);
+  if (!a.ok() || !b.ok()) {
+    c.observed = (a.ok() ? b : a).error().ToString();
+    return c;
+  }
+  const std::vector<std::string> protocols = {"close", "gravity6", "shake"};
+  const GraspCandidate grasp = PinchAt(Eigen::Vector3d(0.008, 0, 0), 0.5 * size.y());
+  auto record = [&](const SimContext& ctx) {
+    TrialRecord r = RunTrial(ctx, grasp, protocols);
+    r.wall_time = 0;
+    return ToJson(r).dump();
+  };
+  const std::string first = record(**a);
+  RunTrial(**b, PinchAt(Eigen::Vector3d::Zero(), 0.5 * size.y()), protocols);  // another trial before
+  const std::string second = record(**b), third = record(**a);
+  int same = (second == first) + (third == first);
+  c.passed = same == 2;
+  c.observed = std::to_string(1 + same) + " of 3 records identical (" + std::to_string(first.size()) + " bytes)";
+  return c;
+}
+
 }  // namespace graspcheck

@@ -81,5 +81,13 @@ ProtocolCheck CheckBoxHoldsGravity6(const SimParams& params);
 ProtocolCheck CheckBarTorque(const SimParams& params, double low_force, double high_force);
 // An object with no support falls z = g t^2 / 2 (within the integrator's O(dt) error).
 ProtocolCheck CheckFreeFall(const SimParams& params);
+// The same trial gives the same record bit for bit (every field but wall_time): a box pinched off
+// its COM through close, gravity6 and shake, in a fresh context and again in a context that ran
+// another trial first.
+ProtocolCheck CheckDeterminism(const SimParams& params);
+
+// `graspcheck calibrate` and run's calibration gate: a slip threshold passes within +-10 % of
+// 2 mu F / g (issue 4).
+constexpr double kSlipThresholdTolerance = 0.10;
 
 }  // namespace graspcheck

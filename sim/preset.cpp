@@ -67,7 +67,8 @@ nlohmann::json PresetVerdict(const ProtocolResult& close, const std::vector<Bran
   return v;
 }
 
-// A "standard" preset: today's protocols, read from the trial's record.
+}  // namespace
+
 nlohmann::json StandardPresetVerdict(const StandardProtocol& p, const TrialRecord& rec) {
   nlohmann::json v;
   bool held = rec.error.empty(), excluded = !rec.error.empty();
@@ -102,6 +103,8 @@ nlohmann::json StandardPresetVerdict(const StandardProtocol& p, const TrialRecor
   v["protocols"] = p.protocols;
   return v;
 }
+
+namespace {
 
 nlohmann::json ExcludedPresetVerdict(const std::string& why) {
   return {{"verdict", "excluded"}, {"held", false}, {"detail", why}};

@@ -39,6 +39,11 @@ Expected<Preset> PresetFromJson(const nlohmann::json& j, const std::string& orig
 Expected<Preset> LoadPresetFile(const std::string& path);
 nlohmann::json ToJson(const Preset& p);
 
+// A "standard" preset's verdict: `p.protocols` as the trial's record gives them, held when every one
+// held ({"verdict", "held", "fall_time", "max_translation", ...}; excluded when one was not run, was
+// unstable or an invalid start, or the trial had an error).
+nlohmann::json StandardPresetVerdict(const StandardProtocol& p, const TrialRecord& rec);
+
 // The world a preset's close and branches run in: `base` with the preset's overrides.
 SimParams PresetSimParams(const Preset& p, const SimParams& base);
 

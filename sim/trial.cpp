@@ -115,6 +115,7 @@ nlohmann::json ToJson(const TrialRecord& r) {
   j["error"] = r.error;
   j["wall_time"] = r.wall_time;
   if (r.presets.is_object() && !r.presets.empty()) j["presets"] = r.presets;
+  if (r.perturb.is_object() && !r.perturb.empty()) j["perturb"] = r.perturb;
   if (r.dataset.is_object() && !r.dataset.empty()) j["dataset"] = r.dataset;
   if (!r.metrics_reason.empty()) j["metrics_reason"] = r.metrics_reason;
   return j;
@@ -172,6 +173,7 @@ TrialRecord TrialRecordFromJson(const nlohmann::json& j) {
   r.error = j.value("error", "");
   r.wall_time = j.value("wall_time", 0.0);
   if (j.contains("presets") && j.at("presets").is_object()) r.presets = j.at("presets");
+  if (j.contains("perturb") && j.at("perturb").is_object()) r.perturb = j.at("perturb");
   if (j.contains("dataset") && j.at("dataset").is_object()) r.dataset = j.at("dataset");
   if (j.contains("metrics_reason") && j.at("metrics_reason").is_string()) r.metrics_reason = j.at("metrics_reason").get<std::string>();
   return r;

@@ -78,6 +78,9 @@ struct TrialRecord {
   // Protocol presets (sim/preset.h): {name: {verdict, held, graded quantities}}; written only
   // when presets ran (an empty object is not written).
   nlohmann::json presets = nlohmann::json::object();
+  // Soft labels (validation/perturb.h): the grasp's perturbed samples and P(held) per label,
+  // {"samples", "sigmas", "p_held": {label: {held, n, p, lo, hi}}, ...}; written only with --perturb.
+  nlohmann::json perturb = nlohmann::json::object();
   // Imported grasps (validation/dataset_grasps.h): the dataset's own label next to the verdicts,
   // {"format", "label_name", "label", ...}; written only when the grasp came from a dataset file.
   nlohmann::json dataset = nlohmann::json::object();

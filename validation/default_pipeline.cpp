@@ -21,6 +21,7 @@
 #include "render/snapshots.h"
 #include "sim/protocol_registry.h"
 #include "sim/simulate.h"
+#include "validation/perturb.h"
 #include "validation/preset_files.h"
 #include "validation/results.h"
 #include "validation/trial_verdict.h"
@@ -50,6 +51,8 @@ struct UnitState {
   // Protocol presets (suite "presets"), built by the first trial that needs them.
   mutable std::shared_ptr<PresetRunner> preset_runner;
   mutable std::string preset_error;
+  // Soft labels (suite "perturb"): what the perturbed samples run on, built with the presets.
+  mutable std::shared_ptr<const PerturbSetup> perturb_setup;
   mutable double snapshot_seconds = 0;
   // The picture of how each trial ended (DecidingSnapshot), for the contact sheet (in memory: small images).
   mutable std::map<int, Image> sheet_frames;
@@ -346,6 +349,24 @@ nlohmann::json RunSuitePresets(const Suite& suite, const UnitState& st, const Gr
   return out;
 }
 
+// The unit's soft-label setup (validation/perturb.h): its world, object and presets.
+std::shared_ptr<const PerturbSetup> UnitPerturbSetup(const Suite& suite, const SuiteUnit& unit, const UnitState& st) {
+  std::lock_guard<std::mutex> lock(st.mutex);
+  if (!st.perturb_setup) {
+    auto setup = std::make_shared<PerturbSetup>();
+    setup->gripper = st.problem.gripper;
+    setup->object = st.sim_object;
+    setup->params = st.sim_params;
+    setup->protocols = suite.protocols;
+    if (st.preset_runner) setup->presets = st.preset_runner->presets();
+    setup->perturb = suite.perturb;
+    setup->perturb.seed = suite.seed;
+    setup->gripper_name = GripperStem(unit.gripper);
+    st.perturb_setup = setup;
+  }
+  return st.perturb_setup;
+}
+
 TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const PlannedUnit& planned, int grasp_id,
                           const std::string& out_dir, const std::string& unit_dir) {
   const auto& st = *std::static_pointer_cast<const UnitState>(planned.state);
@@ -377,6 +398,7 @@ TrialRecord SimulateStage(const Suite& suite, const SuiteUnit& unit, const Plann
   std::vector<SimState> states;
   rec = RunTrial(*ctx, grasp, suite.protocols, suite.snapshots ? &states : nullptr);
   if (!suite.presets.empty()) rec.presets = RunSuitePresets(suite, st, grasp, rec);
+  if (suite.perturb.samples > 0) rec.perturb = RunPerturbedSamples(*UnitPerturbSetup(suite, unit, st), grasp, rec);
   rec.wall_time = Since(t0);
   {
     std::lock_guard<std::mutex> lock(st.mutex);

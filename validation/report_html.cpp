@@ -1,4 +1,5 @@
 #include "validation/report_html.h"
+#include "validation/perturb_labels.h"
 #include "validation/preset_agreement.h"
 
 #include <algorithm>
@@ -204,6 +205,11 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
   const nlohmann::json dataset = DatasetAgreement(r.trials, PresetAgreementParams(r.suite));
   if (!dataset.empty())
     sections.insert(sections.begin() + 5 + (presets.empty() ? 0 : 1), {"dataset", "Dataset labels against graspcheck"});
+  // The soft labels' section (SoftLabelHtml, id "soft-labels") only when trials carry perturbed samples.
+  const nlohmann::json soft = SoftLabelAnalysis(r.trials, PresetAgreementParams(r.suite));
+  if (!soft.empty())
+    sections.insert(sections.begin() + 5 + (presets.empty() ? 0 : 1) + (dataset.empty() ? 0 : 1),
+                    {"soft-labels", "Soft labels: P(held) under perturbation"});
   auto heading = [&](const std::string& id) {
     for (const auto& [sid, title] : sections)
       if (id == sid)
@@ -301,6 +307,7 @@ std::string ReportHtml(const RunResults& r, const AgreementReport& a, const std:
 
   h << PresetAgreementHtml(presets);
   h << DatasetAgreementHtml(dataset);
+  h << SoftLabelHtml(soft);
 
   // Per object.
   h << heading("per-object");

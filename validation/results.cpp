@@ -95,7 +95,8 @@ Expected<UnitResult> UnitResultFromJson(const nlohmann::json& j, const std::stri
 nlohmann::json ToJson(const RunTiming& t) {
   return {{"wall_seconds", t.wall_seconds},     {"plan_seconds", t.plan_seconds},
           {"sim_seconds", t.sim_seconds},       {"render_seconds", t.render_seconds},
-          {"report_seconds", t.report_seconds}, {"jobs", t.jobs}};
+          {"report_seconds", t.report_seconds}, {"calibration_gate_seconds", t.calibration_gate_seconds},
+          {"jobs", t.jobs}};
 }
 
 Expected<RunTiming> RunTimingFromJson(const nlohmann::json& j, const std::string& where) {
@@ -107,6 +108,7 @@ Expected<RunTiming> RunTimingFromJson(const nlohmann::json& j, const std::string
   r.Get("sim_seconds", &t.sim_seconds);
   r.Get("render_seconds", &t.render_seconds);
   r.Get("report_seconds", &t.report_seconds);
+  r.Get("calibration_gate_seconds", &t.calibration_gate_seconds);
   r.Get("jobs", &t.jobs);
   if (!r.problem().empty()) return WrongType(where, r.problem());
   return t;

@@ -46,6 +46,7 @@ struct RunTiming {
   double sim_seconds = 0;
   double render_seconds = 0;
   double report_seconds = 0;
+  double calibration_gate_seconds = 0;  // run's calibration gate (0: not run)
   int jobs = 1;
 };
 
@@ -58,6 +59,9 @@ struct RunResults {
   // RunSuite's analysis of the trials (what summary.json holds), so that callers need not
   // bootstrap again; empty for folders read back from disk.
   std::optional<AgreementReport> agreement;
+  // run's calibration gate (validation/calibration_gate.h): its figures, "skipped", and
+  // "labels_released"; empty when the run had none (calibration_gate.json in the folder).
+  nlohmann::json calibration_gate = nlohmann::json::object();
   // Warnings from reading the folder back (a torn last line of trials.jsonl).
   std::vector<std::string> warnings;
 };

@@ -148,6 +148,13 @@ Expected<RunResults> LoadResultsFolder(const std::string& dir) {
     if (!t) return t.error();
     r.timing = *t;
   }
+  const std::string gate_path = (fs::path(dir) / kCalibrationGateFile).string();
+  if (fs::exists(gate_path, ec)) {
+    auto j = ReadJsonFile(gate_path);
+    if (!j) return j.error();
+    if (!j->is_object()) return MakeError(ErrorCode::kUnreadableFormat, gate_path + ": must be a JSON object");
+    r.calibration_gate = *j;
+  }
   NormalizeResults(&r);
   return r;
 }

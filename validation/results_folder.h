@@ -6,6 +6,7 @@
 //   trials.jsonl          one TrialRecord per line, appended as trials finish (trials_jsonl.h)
 //   units/<key>.json      one UnitResult per object x gripper, written when the unit is done
 //   units/<key>/...       that unit's plan, figures, snapshots and contact sheet
+//   calibration_gate.json run's calibration gate, before the first trial (validation/calibration_gate.h)
 //   timing.json, trials.csv, junit.xml, report.html, then summary.json: written at the end;
 //   summary.json, written last, marks a finished run.
 //
@@ -27,6 +28,9 @@
 #include "validation/suite.h"
 
 namespace graspcheck {
+
+// The calibration gate's record in a results folder.
+constexpr const char* kCalibrationGateFile = "calibration_gate.json";
 
 // run.json content: suite, its hash, shard, version.
 nlohmann::json RunManifest(const Suite& suite, const Shard& shard);

@@ -10,6 +10,7 @@
 #include "planner/version.h"
 #include "render/gl_info.h"
 #include "sim/bullet_version.h"
+#include "validation/perturb_labels.h"
 #include "validation/preset_agreement.h"
 #include "validation/report_html.h"
 #include "validation/report_plots.h"
@@ -191,6 +192,13 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
   j["agreement"] = ToJson(agreement);
   // Protocol presets (only when the trials carry preset verdicts: other summaries are unchanged).
   if (auto presets = PresetAgreement(r.trials, PresetAgreementParams(r.suite)); !presets.empty()) j["presets"] = presets;
+  // Soft labels (only with perturbed samples): P(held) per grasp, Spearman and reliability per metric.
+  if (auto soft = SoftLabelAnalysis(r.trials, PresetAgreementParams(r.suite)); !soft.empty()) j["soft_labels"] = soft;
+  // run's calibration gate: its figures, and whether the labels are released (absent without a gate).
+  if (!r.calibration_gate.empty()) {
+    j["calibration_gate"] = r.calibration_gate;
+    j["labels_released"] = r.calibration_gate.value("labels_released", true);
+  }
   const RunTiming& tm = r.timing;
   const double busy = tm.plan_seconds + tm.sim_seconds + tm.render_seconds;
   auto share = [&](double s) { return busy > 0 ? s / busy : 0.0; };
@@ -201,6 +209,7 @@ nlohmann::json SummaryJson(const RunResults& r, const AgreementReport& agreement
                  {"sim_seconds", tm.sim_seconds},
                  {"render_seconds", tm.render_seconds},
                  {"report_seconds", tm.report_seconds},
+                 {"calibration_gate_seconds", tm.calibration_gate_seconds},
                  // Busy stage time over wall time x jobs: how well the workers were kept busy.
                  {"worker_utilisation", tm.wall_seconds > 0 ? busy / (tm.wall_seconds * std::max(1, tm.jobs)) : 0.0},
                  {"share", {{"planning", share(tm.plan_seconds)}, {"simulation", share(tm.sim_seconds)},

@@ -16,6 +16,7 @@
 #include <time.h>
 
 #include "planner/file_io.h"
+#include "validation/calibration_gate.h"
 #include "validation/results_folder.h"
 #include "validation/results_writers.h"
 #include "validation/trial_verdict.h"
@@ -134,6 +135,11 @@ class SuiteRun {
   void Schedule(std::vector<SuiteUnit> units, const Prior& prior);
   void Work(int worker_index);
   Expected<RunResults> Report();
+  // The calibration gate's record and time, for the summary (RunSuite).
+  void SetCalibrationGate(nlohmann::json gate, double seconds) {
+    gate_ = std::move(gate);
+    gate_seconds_ = seconds;
+  }
   // The status of the run's writes, the units' results and the trials (RunUnits).
   Expected<UnitsRun> Collect() {
     if (!io_status_) return io_status_.error();
@@ -181,6 +187,8 @@ class SuiteRun {
   const std::string out_, trials_path_;
   const bool tracing_;
   const Clock::time_point start_ = Clock::now();
+  nlohmann::json gate_ = nlohmann::json::object();
+  double gate_seconds_ = 0;
   std::set<TrialKey> done_trials_;  // read-only once scheduled
   std::map<std::pair<std::string, std::string>, size_t> unit_of_;
 
@@ -593,6 +601,8 @@ Expected<RunResults> SuiteRun::Report() {
   r.shard = options_.shard;
   r.units = results_;
   r.trials = WantedTrials();
+  r.calibration_gate = gate_;
+  r.timing.calibration_gate_seconds = gate_seconds_;
   NormalizeResults(&r);
   for (const auto& u : r.units) {
     r.timing.plan_seconds += u.plan_seconds;
@@ -681,6 +691,25 @@ Expected<RunResults> RunSuite(const Suite& suite, const Pipeline& pipeline, cons
   if (!prior) return prior.error();
   if (auto s = MakeDirectories((fs::path(options.out_dir) / "units").string()); !s) return s.error();
   SuiteRun run(suite, pipeline, options, folder->get(), (fs::path(options.out_dir) / "trials.jsonl").string());
+  // The calibration gate, before any trial (label) is written, on the suite's own world.
+  if (options.calibration_gate != RunOptions::Gate::kNone) {
+    nlohmann::json gate = {{"skipped", true}, {"passed", nullptr}};
+    double seconds = 0;
+    if (options.calibration_gate == RunOptions::Gate::kRun) {
+      SimParams world;
+      if (auto s = ApplySimOverrides(suite.sim, suite.source.empty() ? "suite" : suite.source, "/sim", &world); !s)
+        return s.error();
+      const CalibrationGate g = RunCalibrationGate(world);
+      gate = g.figures;
+      gate["skipped"] = false;
+      seconds = g.seconds;
+    }
+    gate["labels_released"] = gate["skipped"].get<bool>() || gate["passed"].get<bool>();
+    if (auto s = (*folder)->Claim(kCalibrationGateFile); !s) return s.error();
+    if (auto s = WriteFileAtomic((fs::path(options.out_dir) / kCalibrationGateFile).string(), gate.dump(2) + "\n"); !s)
+      return s.error();
+    run.SetCalibrationGate(std::move(gate), seconds);
+  }
   run.Schedule(ShardUnits(SuiteUnits(suite), options.shard), *prior);
   run.RunAll();
   return run.Report();

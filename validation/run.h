@@ -89,6 +89,10 @@ struct RunOptions {
   // trials.jsonl after its batch, so a killed run may rerun up to trial_batch - 1 finished
   // trials per worker.
   int trial_batch = 1;
+  // run's calibration gate (validation/calibration_gate.h), before any trial is written: kNone
+  // (nothing run or recorded), kRun, or kSkip (the skip is recorded). Its figures are written to
+  // calibration_gate.json and summary.json; a failed gate marks the labels as not released.
+  enum class Gate { kNone, kRun, kSkip } calibration_gate = Gate::kNone;
 };
 
 // Runs the suite into options.out_dir, which it locks (a second run on it is kInvalidArgument).

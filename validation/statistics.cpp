@@ -113,10 +113,20 @@ struct MetricSetup {
   std::vector<double> bin_upper;  // upper edge of each bin but the last (value <= edge)
 };
 
-int BinOf(const MetricSetup& setup, double v) {
+// Bin of v given the upper edges of every bin but the last (value <= edge).
+int BinOf(const std::vector<double>& bin_upper, double v) {
   int b = 0;
-  while (b < static_cast<int>(setup.bin_upper.size()) && v > setup.bin_upper[b]) ++b;
+  while (b < static_cast<int>(bin_upper.size()) && v > bin_upper[b]) ++b;
   return b;
+}
+int BinOf(const MetricSetup& setup, double v) { return BinOf(setup.bin_upper, v); }
+
+// Upper edges of `bins` equal-count bins of the values (the quantiles b / bins), all but the last.
+std::vector<double> EqualCountEdges(std::vector<double> values, int bins) {
+  std::sort(values.begin(), values.end());
+  std::vector<double> upper;
+  for (int b = 1; b < bins && !values.empty(); ++b) upper.push_back(SortedQuantile(values, double(b) / bins));
+  return upper;
 }
 
 // Dense per-metric columns of the samples, so resamples need no map lookups.
@@ -236,9 +246,7 @@ GroupOutput AnalyzeGroup(const std::string& name, const std::vector<AgreementSam
     }
     setup.threshold = MetricThresholdIsZero(m) ? 0.0 : Median(values);
     if (std::isnan(setup.threshold)) setup.threshold = 0;
-    std::sort(values.begin(), values.end());
-    for (int b = 1; b < bins && !values.empty(); ++b)
-      setup.bin_upper.push_back(SortedQuantile(values, double(b) / bins));
+    setup.bin_upper = EqualCountEdges(std::move(values), bins);
     setups.push_back(setup);
   }
 
@@ -490,6 +498,117 @@ AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,
     report.auc_margin = Interval{kNaN, kNaN, kNaN, 0};
   }
   return report;
+}
+
+Interval WilsonInterval(int k, int n, double z) {
+  Interval w;
+  if (n <= 0 || k < 0 || k > n) {
+    w.value = w.lo = w.hi = kNaN;
+    return w;
+  }
+  const double p = double(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * double(n) * n));
+  w.value = p;
+  // The exact ends at k = 0 and k = n (the formula gives them up to rounding).
+  w.lo = k == 0 ? 0.0 : std::max(0.0, centre - half);
+  w.hi = k == n ? 1.0 : std::min(1.0, centre + half);
+  return w;
+}
+
+namespace {
+
+// One metric against the soft label on one (re)sample of items: Spearman and per-bin mean label.
+struct SoftStats {
+  double spearman = kNaN;
+  std::vector<double> bin_means;
+};
+
+SoftStats EvaluateSoft(const std::vector<double>& values, const std::vector<double>& labels, const std::vector<int>& idx,
+                       const std::vector<double>& bin_upper, int bins) {
+  SoftStats s;
+  std::vector<double> x, y;
+  std::vector<double> sum(bins, 0.0);
+  std::vector<int> count(bins, 0);
+  for (int i : idx) {
+    if (std::isnan(values[i])) continue;
+    x.push_back(values[i]);
+    y.push_back(labels[i]);
+    const int b = BinOf(bin_upper, values[i]);
+    sum[b] += labels[i];
+    ++count[b];
+  }
+  s.spearman = SpearmanCorrelation(x, y);
+  for (int b = 0; b < bins; ++b) s.bin_means.push_back(count[b] ? sum[b] / count[b] : kNaN);
+  return s;
+}
+
+}  // namespace
+
+std::vector<SoftLabelAgreement> ComputeSoftLabelAgreement(const std::vector<std::map<std::string, double>>& metrics,
+                                                          const std::vector<double>& p_held,
+                                                          const std::vector<std::string>& metric_names,
+                                                          const AgreementParams& params, const std::string& group) {
+  const int bins = std::max(1, params.reliability_bins);
+  const size_t n = p_held.size();
+  std::vector<std::vector<double>> columns(metric_names.size(), std::vector<double>(n, kNaN));
+  std::vector<std::vector<double>> edges;
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  for (size_t m = 0; m < metric_names.size(); ++m) {
+    std::vector<double> present;
+    for (size_t i = 0; i < n && i < metrics.size(); ++i) {
+      auto it = metrics[i].find(metric_names[m]);
+      if (it != metrics[i].end() && std::isfinite(it->second)) present.push_back(columns[m][i] = it->second);
+    }
+    edges.push_back(EqualCountEdges(std::move(present), bins));
+  }
+  // Paired bootstrap over the items: the same resamples serve every metric.
+  std::mt19937_64 rng(params.seed ^ HashString("soft_labels/" + group));
+  std::vector<std::vector<SoftStats>> reps(metric_names.size());
+  std::vector<int> idx(n);
+  for (int r = 0; r < params.bootstrap_samples && n > 0; ++r) {
+    for (size_t k = 0; k < n; ++k) idx[k] = static_cast<int>(UniformIndex(rng(), n));
+    for (size_t m = 0; m < metric_names.size(); ++m)
+      reps[m].push_back(EvaluateSoft(columns[m], p_held, idx, edges[m], bins));
+  }
+  std::vector<SoftLabelAgreement> out;
+  for (size_t m = 0; m < metric_names.size(); ++m) {
+    SoftLabelAgreement a;
+    a.metric = metric_names[m];
+    const SoftStats point = EvaluateSoft(columns[m], p_held, all, edges[m], bins);
+    std::vector<double> sp;
+    for (const auto& s : reps[m]) sp.push_back(s.spearman);
+    a.spearman = MakeInterval(point.spearman, sp, params.confidence);
+    std::vector<std::vector<double>> in_bin(bins);
+    for (size_t i = 0; i < n; ++i)
+      if (!std::isnan(columns[m][i])) {
+        ++a.n;
+        in_bin[BinOf(edges[m], columns[m][i])].push_back(columns[m][i]);
+      }
+    for (int b = 0; b < bins; ++b) {
+      if (in_bin[b].empty()) continue;
+      SoftReliabilityBin rb;
+      rb.n = static_cast<int>(in_bin[b].size());
+      rb.metric_lo = *std::min_element(in_bin[b].begin(), in_bin[b].end());
+      rb.metric_hi = *std::max_element(in_bin[b].begin(), in_bin[b].end());
+      rb.metric_mean = Mean(in_bin[b]);
+      std::vector<double> means;
+      for (const auto& s : reps[m]) means.push_back(s.bin_means[b]);
+      rb.mean_p_held = MakeInterval(point.bin_means[b], means, params.confidence);
+      a.reliability.push_back(rb);
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+nlohmann::json ToJson(const SoftLabelAgreement& a) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const auto& b : a.reliability)
+    bins.push_back({{"metric_lo", Num(b.metric_lo)}, {"metric_hi", Num(b.metric_hi)}, {"metric_mean", Num(b.metric_mean)},
+                    {"n", b.n}, {"mean_p_held", ToJson(b.mean_p_held)}});
+  return {{"metric", a.metric}, {"n", a.n}, {"spearman_p_held", ToJson(a.spearman)}, {"reliability", bins}};
 }
 
 nlohmann::json ToJson(const Interval& i) {

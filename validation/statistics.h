@@ -149,6 +149,32 @@ AgreementReport ComputeAgreement(const std::vector<AgreementSample>& samples,
                                  const std::vector<std::string>& metric_names,
                                  const AgreementParams& params = {});
 
+// Soft labels (validation/perturb.h): a probability of success per item, P(held) over a grasp's
+// perturbed samples.
+// Wilson score interval of the proportion k / n (z = 1.96: 95 %): value = k / n; all NaN for n = 0.
+constexpr double kZ95 = 1.959963984540054;
+Interval WilsonInterval(int k, int n, double z = kZ95);
+
+struct SoftReliabilityBin {
+  double metric_lo = 0, metric_hi = 0, metric_mean = 0;
+  int n = 0;
+  Interval mean_p_held;  // mean P(held) of the bin's items with its bootstrap interval
+};
+struct SoftLabelAgreement {
+  std::string metric;
+  int n = 0;                                  // items with this metric
+  Interval spearman;                          // metric against P(held)
+  std::vector<SoftReliabilityBin> reliability;  // equal-count bins of the metric (empty ones left out)
+};
+// Every metric of `metric_names` against p_held (items missing a metric skipped for it), each
+// Spearman and bin mean with a paired bootstrap interval over the items (params' samples and
+// bins; resampled from params.seed and `group`). metrics.size() == p_held.size().
+std::vector<SoftLabelAgreement> ComputeSoftLabelAgreement(const std::vector<std::map<std::string, double>>& metrics,
+                                                          const std::vector<double>& p_held,
+                                                          const std::vector<std::string>& metric_names,
+                                                          const AgreementParams& params, const std::string& group);
+
+nlohmann::json ToJson(const SoftLabelAgreement& a);
 nlohmann::json ToJson(const Interval& i);
 nlohmann::json ToJson(const ConfusionTable& t);
 nlohmann::json ToJson(const MetricAgreement& m);

@@ -193,6 +193,12 @@ Expected<Suite> SuiteFromJson(const nlohmann::json& j, const std::string& base_d
   f.Setting(settings::kSeed, &s.seed).Bool("snapshots", &s.snapshots).Bool("figures", &s.figures);
   f.Setting(settings::kImageWidth, &s.image_width).Setting(settings::kImageHeight, &s.image_height);
   f.Setting(settings::kBootstrapSamples, &s.bootstrap_samples).Setting(settings::kReliabilityBins, &s.reliability_bins);
+  f.Setting(settings::kPerturb, &s.perturb.samples)
+      .Setting(settings::kPerturbSigmaTranslation, &s.perturb.sigma_translation)
+      .Setting(settings::kPerturbSigmaRotation, &s.perturb.sigma_rotation)
+      .Setting(settings::kPerturbSigmaFriction, &s.perturb.sigma_friction)
+      .Setting(settings::kPerturbSigmaMass, &s.perturb.sigma_mass)
+      .Setting(settings::kPerturbSigmaCom, &s.perturb.sigma_com);
   f.Known("objects").Known("planner").Known("sim");
   if (Status st = f.Finish(); !st.ok()) return st.error();
   for (size_t i = 0; i < s.protocols.size(); ++i)  // the registry's names (sim/protocol_registry.h)
@@ -322,6 +328,14 @@ nlohmann::json ToJson(const Suite& s) {
   j["protocols"] = s.protocols;
   j["sim"] = s.sim;
   if (!s.presets.empty()) j["presets"] = s.presets;  // absent: suites without presets record as before
+  if (s.perturb.samples > 0) {  // absent: suites without soft labels record as before
+    j["perturb"] = s.perturb.samples;
+    j["perturb_sigma_translation"] = s.perturb.sigma_translation;
+    j["perturb_sigma_rotation"] = s.perturb.sigma_rotation;
+    j["perturb_sigma_friction"] = s.perturb.sigma_friction;
+    j["perturb_sigma_mass"] = s.perturb.sigma_mass;
+    j["perturb_sigma_com"] = s.perturb.sigma_com;
+  }
   j["seed"] = s.seed;
   j["snapshots"] = s.snapshots;
   j["figures"] = s.figures;

@@ -10,6 +10,7 @@
 
 #include "planner/error.h"
 #include "sim/sim_params.h"
+#include "validation/perturb.h"
 
 namespace graspcheck {
 
@@ -37,6 +38,9 @@ struct Suite {
   // Protocol presets run on every grasp besides the protocols (bundled names or preset file
   // paths, resolved against the suite's folder; docs/protocols.md). Empty: none.
   std::vector<std::string> presets;
+  // Soft labels: perturbed samples per grasp and their sigmas ("perturb", "perturb_sigma_*";
+  // validation/perturb.h). perturb.seed is unused here: the samples draw from `seed`.
+  PerturbParams perturb = DefaultPerturbParams();
   uint64_t seed = 1;                     // everything random derives from this
   bool snapshots = true;                 // per-trial snapshots and contact sheets
   bool figures = true;                   // decomposition and grasp figures per object

@@ -245,6 +245,7 @@ nlohmann::json ValidationJobIdentity(const ValidationJob& job) {
     for (const auto& p : job.presets) presets.push_back(ToJson(p));
     j["presets"] = presets;
   }
+  if (job.perturb.samples > 0) j["perturb"] = job.perturb.ToJson();  // absent without soft labels
   return j;
 }
 
@@ -319,6 +320,7 @@ struct JobState {
   const ValidateOptions* options = nullptr;
   std::map<int, size_t> index_of_id;      // grasp id -> position in job.grasps
   std::shared_ptr<PresetRunner> presets;  // thread-safe: one for every worker
+  std::shared_ptr<const PerturbSetup> perturb;  // soft labels (null: off)
   std::vector<char> threw;                // per grasp: RunTrial threw (no after_trial for it)
   // Bullet contexts are not thread-safe: a worker takes one, uses it, puts it back.
   mutable std::mutex mutex;
@@ -349,6 +351,7 @@ TrialRecord SimulateJobTrial(JobState& st, int grasp_id) {
     RecordPrediction(g, &rec);
     AddImportInfo(job, i, &rec);
     if (st.presets) rec.presets = st.presets->Run(g, rec);
+    if (st.perturb) rec.perturb = RunPerturbedSamples(*st.perturb, g, rec);
     rec.states = std::move(states);
   } catch (const std::exception& e) {
     rec = ErrorRecord(job, g, std::string("internal: trial threw: ") + e.what());
@@ -421,6 +424,17 @@ Expected<ValidateSummary> RunValidation(const ValidationJob& job, const Validate
     auto made = PresetRunner::Make(job.gripper, job.object, job.params, job.presets);
     if (!made) return made.error();
     state->presets = *made;
+  }
+  if (job.perturb.samples > 0) {
+    auto setup = std::make_shared<PerturbSetup>();
+    setup->gripper = job.gripper;
+    setup->object = job.object;
+    setup->params = job.params;
+    setup->protocols = job.protocols;
+    setup->presets = job.presets;
+    setup->perturb = job.perturb;
+    setup->gripper_name = job.gripper->profile.name;
+    state->perturb = setup;
   }
 
   Suite suite;

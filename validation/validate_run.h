@@ -20,6 +20,7 @@
 #include "sim/preset.h"
 #include "sim/simulate.h"
 #include "sim/trial.h"
+#include "validation/perturb.h"
 
 namespace graspcheck {
 
@@ -34,6 +35,7 @@ struct ValidationJob {
   std::string grasps_hash;                 // FNV-1a of the grasps file's bytes (ValidationJobIdentity)
   ObjectDescription description;           // what the object is (grasps.json's object block)
   std::vector<Preset> presets;             // protocol presets run on every grasp too (sim/preset.h)
+  PerturbParams perturb;                   // soft labels: samples 0 = off (validation/perturb.h)
   // Imported grasps (not from a grasps.json), parallel to `grasps` or empty: the dataset's label
   // for each record (DatasetLabelJson; empty objects for graspcheck's own JSON/CSV import), and
   // why its metrics are null ("" = scored by closing, ScoreGraspsAtPoses).

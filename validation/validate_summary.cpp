@@ -1,6 +1,7 @@
 #include "validation/validate_summary.h"
 
 #include "planner/version.h"
+#include "validation/perturb_labels.h"
 #include "validation/preset_agreement.h"
 
 namespace graspcheck {
@@ -41,6 +42,8 @@ nlohmann::json ValidateSummaryJson(const ValidationInputs& in, const ValidationJ
           {"notes", notes}};
   // Protocol presets: their agreement on these grasps (only when presets ran).
   if (auto presets = PresetAgreement(sum.records, AgreementParams{}); !presets.empty()) j["presets"] = presets;
+  // Soft labels (--perturb): P(held) per grasp, Spearman and reliability per metric.
+  if (auto soft = SoftLabelAnalysis(sum.records, AgreementParams{}); !soft.empty()) j["soft_labels"] = soft;
   // Imported grasps: the dataset's own labels against graspcheck's verdicts (docs/datasets.md).
   if (auto d = DatasetAgreement(sum.records, AgreementParams{}); !d.empty()) j["dataset_agreement"] = d;
   return j;

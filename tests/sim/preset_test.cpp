@@ -195,6 +195,33 @@ TEST(PresetRules, FrictionlessSphereFailsEveryPreset) {
   }
 }
 
+// The other side of the sphere: a box pinched through its COM whose friction force 2 mu F is at
+// least twice the largest load any preset puts on it (graspgen's 1 kg at 1 g is the largest:
+// 2 x 1.0 x 20 N = 40 N against 9.81 N; graspqp's 3 N on 0.2 kg; the shakes' peak accelerations
+// stay below 1 g) holds under every preset's own rule, with gravity along the pads.
+TEST(PresetRules, BoxWellWithinFrictionHoldsEveryPreset) {
+  const double F = 20.0, mu_profile = 1.0;
+  const Eigen::Vector3d size(0.04, 0.05, 0.04);
+  const GraspCandidate grasp = HorizontalPinchAt(Eigen::Vector3d::Zero(), 0.5 * size.y());
+  SimParams world;
+  world.material.mass_override = 0.1;  // the presets without a mass of their own: 0.1 kg
+  auto ctx = MakeSimContext(MakeCalibrationJaw(F, mu_profile), MakeBoxObject(size), world);
+  ASSERT_TRUE(ctx.ok());
+  const TrialRecord rec = RunTrial(**ctx, grasp, StandardProtocols());  // read by the standard preset
+  for (const auto& name : kBundled) {
+    Preset p = Bundled(name);
+    double m = p.mass > 0 ? p.mass : p.density > 0 ? p.density * size.prod() : 0.1;
+    const double mu = p.friction >= 0 ? p.friction : mu_profile;
+    ASSERT_GE(2 * mu * F, 2 * 9.81 * m) << name << ": the case must leave a factor 2 of friction";
+    auto runner = PresetRunner::Make(MakeCalibrationJaw(F, mu_profile), MakeBoxObject(size), world, {p});
+    ASSERT_TRUE(runner.ok()) << runner.error().ToString();
+    const nlohmann::json v = (*runner)->Run(grasp, rec).at(name);
+    std::printf("%-18s %s (mass %.3f kg, mu %.2f, max translation %.4f m)\n", name.c_str(), v.value("verdict", "?").c_str(),
+                m, mu, v.value("max_translation", -1.0));
+    EXPECT_EQ(v.value("verdict", ""), "held") << name << ": " << v.dump();
+  }
+}
+
 // dexgraspnet2: the lift's rule is the object's rise.
 nlohmann::json Dexgraspnet2Lift(double mass) {
   Preset p = Bundled("dexgraspnet2");

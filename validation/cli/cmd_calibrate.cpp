@@ -11,8 +11,6 @@
 namespace graspcheck::cli {
 namespace {
 
-constexpr double kSlipTolerance = 0.10;  // issue 4: threshold mass within +-10 % of 2 mu F / g
-
 int RunCalibrate(const std::vector<std::string>& argv) {
   SimParams params;
   double F = 10.0;
@@ -21,7 +19,7 @@ int RunCalibrate(const std::vector<std::string>& argv) {
            "Checks the simulator against closed-form physics: slip threshold m g = 2 mu F for mu in\n"
            "{0.3, 0.5, 1.0} with a prismatic and a revolute jaw (bisected, must be within +-10 %), a\n"
            "frictionless sphere drops, a mu = 1 box holds gravity6, a long bar rotates out at low grip\n"
-           "force and holds at high, and free fall follows g t^2 / 2. Exit code 1 when a check fails.");
+           "force and holds at high, free fall follows g t^2 / 2 and a trial repeats bit for bit. Exit code 1 when a check fails.");
   p.Real("--grip-force", {"grip_force", F, 0.0, true, 1e5, "N", "grip force per finger"}, &F);
   p.Real("--time-step", settings::kTimeStep, &params.world.time_step);
   p.Int("--solver-iterations", settings::kSolverIterations, &params.world.solver_iterations);
@@ -40,7 +38,7 @@ int RunCalibrate(const std::vector<std::string>& argv) {
     for (double mu : {0.3, 0.5, 1.0}) {
       SlipThresholdResult r =
           revolute ? CalibrateRevoluteSlipThreshold(mu, F, params) : CalibrateSlipThreshold(mu, F, params);
-      const bool ok = std::abs(r.relative_error) <= kSlipTolerance;
+      const bool ok = std::abs(r.relative_error) <= kSlipThresholdTolerance;
       all = all && ok;
       std::printf("  %-5.1f %-14.4f %-14.4f [%.4f, %.4f]       %+6.1f %%  %s\n", mu, r.predicted_mass, r.sim_mass,
                   r.bracket_low, r.bracket_high, 100 * r.relative_error, ok ? "pass" : "FAIL");
@@ -52,7 +50,7 @@ int RunCalibrate(const std::vector<std::string>& argv) {
   }
   std::printf("\nchecks:\n");
   for (const ProtocolCheck& c : {CheckFrictionlessSphereDrops(params), CheckBoxHoldsGravity6(params),
-                                 CheckBarTorque(params, 5.0, 150.0), CheckFreeFall(params)}) {
+                                 CheckBarTorque(params, 5.0, 150.0), CheckFreeFall(params), CheckDeterminism(params)}) {
     all = all && c.passed;
     std::printf("  %-30s %s\n      expected: %s\n      observed: %s\n", c.name.c_str(), c.passed ? "pass" : "FAIL",
                 c.expected.c_str(), c.observed.c_str());

@@ -29,13 +29,15 @@ constexpr const char* kAbout =
     "A finished run in --out is replaced; an unfinished one is kept for --resume unless --overwrite.\n"
     "Results are identical for any --jobs. --trace writes the schedule as Chrome trace-event JSON\n"
     "(chrome://tracing, ui.perfetto.dev). --report-only DIR rewrites summary, CSV, JUnit and report from\n"
-    "DIR's trials.";
+    "DIR's trials. Before the first trial a calibration gate (a fast subset of `graspcheck calibrate`: slip\n"
+    "threshold at one mu, free fall, determinism) checks the simulator; when it fails the labels are marked as\n"
+    "not released in summary.json and the exit code is 1 (--skip-calibration-gate skips it, and says so there).";
 
 int RunRun(const std::vector<std::string>& argv) {
   std::string suite_arg, out = kDefaultOut, shard, resume_dir, report_only, trace, mode;
   int jobs = static_cast<int>(settings::kJobs.default_value);
   double period = settings::kProgressPeriod.default_value;
-  bool overwrite = false, strict = false;
+  bool overwrite = false, strict = false, skip_gate = false;
   Parser p("run", kAbout);
   p.Positional("SUITE", &suite_arg, "suite file or bundled suite name", /*required=*/false);
   p.Text("-o,--out", &out, std::string("results folder [default ") + kDefaultOut + "]", "DIR");
@@ -51,6 +53,8 @@ int RunRun(const std::vector<std::string>& argv) {
   p.Flag("--strict", &strict, "exit 1 when an object failed (bad mesh, no grasp, simulation blow-up)");
   p.Text("--trace", &trace, "write the schedule as Chrome trace-event JSON", "FILE");
   p.Text("--report-only", &report_only, "rewrite the report of DIR from its trials", "DIR");
+  p.Flag("--skip-calibration-gate", &skip_gate,
+         "do not run the calibration gate before the trials (the skip is recorded in summary.json)");
   if (int rc = p.Parse(argv); rc >= 0) return rc;
 
   if (p.Given("--report-only")) {
@@ -68,6 +72,7 @@ int RunRun(const std::vector<std::string>& argv) {
   RunOptions options;
   options.jobs = jobs;
   options.trace_path = trace;
+  options.calibration_gate = skip_gate ? RunOptions::Gate::kSkip : RunOptions::Gate::kRun;
   if (p.Given("--shard")) {
     auto s = ParseShard(shard);
     if (!s) return Fail(kExitUsage, "bad_value: " + s.error().message);
@@ -158,6 +163,17 @@ int RunRun(const std::vector<std::string>& argv) {
                   a.auc_margin.hi);
   }
   std::printf("run: report %s\n", (fs::path(options.out_dir) / "report.html").string().c_str());
+  const nlohmann::json& gate = r->calibration_gate;
+  if (gate.value("skipped", false)) std::fprintf(stderr, "run: calibration gate skipped (recorded in summary.json)\n");
+  else
+    std::printf("run: calibration gate %s in %.2f s (%.1f %% of the run)\n", gate.value("passed", false) ? "passed" : "FAILED",
+                r->timing.calibration_gate_seconds,
+                r->timing.wall_seconds > 0 ? 100 * r->timing.calibration_gate_seconds / r->timing.wall_seconds : 0.0);
+  if (!gate.value("labels_released", true)) {
+    std::fprintf(stderr, "run: the calibration gate failed: the labels are NOT released (summary.json labels_released "
+                         "false; calibration_gate.json has the figures)\n");
+    return kExitFailure;
+  }
   return failed > 0 && strict ? kExitFailure : kExitOk;
 }
 

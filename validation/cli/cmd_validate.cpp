@@ -88,6 +88,15 @@ int RunValidate(const std::vector<std::string>& argv) {
   p.Real("--mass", settings::kMass, &params.material.mass_override);
   p.Real("--friction", settings::kFriction, &params.material.friction);
   p.Real("--grip-force", settings::kGripForce, &params.material.grip_force);
+  // Soft labels (docs/protocols.md, "Soft labels"): N perturbed samples per grasp.
+  PerturbParams perturb = DefaultPerturbParams();
+  p.Int("--perturb", settings::kPerturb, &perturb.samples);
+  p.Real("--perturb-sigma-translation", settings::kPerturbSigmaTranslation, &perturb.sigma_translation);
+  p.Real("--perturb-sigma-rotation", settings::kPerturbSigmaRotation, &perturb.sigma_rotation);
+  p.Real("--perturb-sigma-friction", settings::kPerturbSigmaFriction, &perturb.sigma_friction);
+  p.Real("--perturb-sigma-mass", settings::kPerturbSigmaMass, &perturb.sigma_mass);
+  p.Real("--perturb-sigma-com", settings::kPerturbSigmaCom, &perturb.sigma_com);
+  p.Int("--seed", settings::kSeed, &perturb.seed, "seed of the perturbed samples");
   if (int rc = p.Parse(argv); rc >= 0) return rc;
   if (out.empty()) return Fail(kExitUsage, "missing_argument: validate needs --out DIR");
   if (!units.empty()) {
@@ -116,6 +125,7 @@ int RunValidate(const std::vector<std::string>& argv) {
     if (!presets) return Fail(presets.error(), "--preset");
     job->presets = std::move(*presets);
   }
+  job->perturb = perturb;
   for (const auto& n : notes) std::fprintf(stderr, "graspcheck: note: %s\n", n.c_str());
   if (auto st = MakeDirectories(out); !st.ok()) return Fail(kExitIoError, st.error().ToString());
 
