@@ -166,6 +166,26 @@ Aabb TransformedBox(const PairQuery& q, const Aabb& box_B) {
   return out;
 }
 
+// True when triangles a and b are certainly farther apart than `margin`: their boxes are, or
+// all of one lies beyond `margin` from the other's plane. Both are lower bounds on the distance,
+// with a little slack so that a pair at the margin itself still gets the exact test.
+bool TrianglesSurelyApart(const Vector3d a[3], const Vector3d b[3], double margin) {
+  const double m = margin * (1 + 1e-9) + 1e-15;
+  for (int k = 0; k < 3; ++k) {
+    const double a_min = std::min({a[0][k], a[1][k], a[2][k]}), a_max = std::max({a[0][k], a[1][k], a[2][k]});
+    const double b_min = std::min({b[0][k], b[1][k], b[2][k]}), b_max = std::max({b[0][k], b[1][k], b[2][k]});
+    if (b_min - a_max > m || a_min - b_max > m) return true;
+  }
+  auto beyond_plane = [m](const Vector3d t[3], const Vector3d o[3]) {
+    const Vector3d n = (t[1] - t[0]).cross(t[2] - t[0]);
+    const double len = n.norm();
+    if (!(len > 0)) return false;
+    const double h0 = n.dot(o[0] - t[0]) / len, h1 = n.dot(o[1] - t[0]) / len, h2 = n.dot(o[2] - t[0]) / len;
+    return std::min({h0, h1, h2}) > m || std::max({h0, h1, h2}) < -m;
+  };
+  return beyond_plane(a, b) || beyond_plane(b, a);
+}
+
 bool PairRecurse(const PairQuery& q, int na, int nb) {
   const auto& A = q.a->nodes[na];
   const auto& B = q.b->nodes[nb];
@@ -179,6 +199,7 @@ bool PairRecurse(const PairQuery& q, int na, int nb) {
         const int tb = q.b->order[j];
         const Vector3d vb[3] = {q.vb_A[q.b->mesh.triangles[tb][0]], q.vb_A[q.b->mesh.triangles[tb][1]],
                                 q.vb_A[q.b->mesh.triangles[tb][2]]};
+        if (TrianglesSurelyApart(va, vb, q.margin)) continue;
         if (TriangleTriangleDistance(va, vb) <= q.margin) return true;
       }
     }
@@ -444,6 +465,15 @@ SweepResult SweepMesh(const MeshBvh& fixed_a, const MeshBvh& moving_b, const Eig
     events.push_back(TouchEvent{t, p, tri, kind});
   };
 
+  // Travel beyond best + tie_tolerance can no longer be recorded, so every later search is
+  // bounded by it: the same events, found in boxes that shrink as touches are found.
+  auto reach = [&]() { return std::min(t_max, best + tie_tolerance); };
+  auto swept_to = [&](const Aabb& box, double t) {
+    Aabb out = box;
+    out.Extend(Aabb{box.min + dir_A * t, box.max + dir_A * t});
+    return out;
+  };
+
   // 1. Moving vertices along dir onto A (only vertices B's triangles use).
   std::vector<char> used(moving_b.mesh.num_vertices(), 0);
   for (const auto& f : moving_b.mesh.triangles) used[f[0]] = used[f[1]] = used[f[2]] = 1;
@@ -454,26 +484,43 @@ SweepResult SweepMesh(const MeshBvh& fixed_a, const MeshBvh& moving_b, const Eig
   }
 
   // 2. Fixed vertices of candidate triangles along -dir onto B. The touched facet is the
-  // vertex's incident candidate triangle that faces the motion most.
-  std::vector<std::pair<int, int>> vertex_tri;  // (vertex, triangle), best-facing per vertex
+  // vertex's incident candidate triangle that faces the motion most. Only triangles within the
+  // travel still open can hold such a vertex (every triangle at a vertex in that box overlaps it).
+  if (std::isfinite(best)) {
+    candidates.clear();
+    QueryBox(fixed_a, swept_to(start, reach()), &candidates);
+    std::sort(candidates.begin(), candidates.end());
+  }
+  Aabb swept_now = swept_to(start, reach());
+  std::vector<std::pair<int, int>> vertex_tri;  // (vertex, triangle) for vertices in the box
   vertex_tri.reserve(3 * candidates.size());
   for (int t : candidates) {
-    for (int k = 0; k < 3; ++k) vertex_tri.emplace_back(fixed_a.mesh.triangles[t][k], t);
+    for (int k = 0; k < 3; ++k) {
+      const int v = fixed_a.mesh.triangles[t][k];
+      const Vector3d& w = fixed_a.mesh.vertices[v];
+      if (BoxesOverlap(swept_now, Aabb{w, w}, 0)) vertex_tri.emplace_back(v, t);
+    }
   }
-  std::sort(vertex_tri.begin(), vertex_tri.end(), [&](const auto& x, const auto& y) {
-    if (x.first != y.first) return x.first < y.first;
-    const double fx = fixed_a.normals_M[x.second].dot(dir_A), fy = fixed_a.normals_M[y.second].dot(dir_A);
-    if (fx != fy) return fx < fy;
-    return x.second < y.second;
-  });
+  std::sort(vertex_tri.begin(), vertex_tri.end());
   const Eigen::Isometry3d X_BA = X_AB.inverse();
   const Vector3d back_B = X_BA.linear() * (-dir_A);
-  for (size_t i = 0; i < vertex_tri.size(); ++i) {
-    if (i > 0 && vertex_tri[i].first == vertex_tri[i - 1].first) continue;
-    const Vector3d& w = fixed_a.mesh.vertices[vertex_tri[i].first];
-    if (!BoxesOverlap(swept, Aabb{w, w}, 0)) continue;
+  for (size_t i = 0; i < vertex_tri.size();) {
+    // The vertex's triangles in order; the one facing the motion most (lowest n . dir, then the
+    // lowest index) is the touched facet.
+    const int v = vertex_tri[i].first;
+    int tri = vertex_tri[i].second;
+    double facing = fixed_a.normals_M[tri].dot(dir_A);
+    for (++i; i < vertex_tri.size() && vertex_tri[i].first == v; ++i) {
+      const double f = fixed_a.normals_M[vertex_tri[i].second].dot(dir_A);
+      if (f < facing) facing = f, tri = vertex_tri[i].second;
+    }
+    const Vector3d& w = fixed_a.mesh.vertices[v];
+    if (!BoxesOverlap(swept_now, Aabb{w, w}, 0)) continue;
     const RayHit hit = RayCast(moving_b, X_BA * w, back_B, std::min(t_max, best + tie_tolerance));
-    if (hit.hit) record(hit.t, w, vertex_tri[i].second, TouchEvent::Kind::kFixedVertex);
+    if (hit.hit) {
+      record(hit.t, w, tri, TouchEvent::Kind::kFixedVertex);
+      swept_now = swept_to(start, reach());
+    }
   }
 
   // 3. Edge-edge: p0 + s e1 + t d = q0 + u e2 with s, u in [0, 1] and t in [0, t_max].
@@ -481,8 +528,7 @@ SweepResult SweepMesh(const MeshBvh& fixed_a, const MeshBvh& moving_b, const Eig
   for (const auto& e : moving_b.edges) {
     const Vector3d& p0 = vb_A[e[0]];
     const Vector3d& p1 = vb_A[e[1]];
-    Aabb eb{p0.cwiseMin(p1), p0.cwiseMax(p1)};
-    eb.Extend(Aabb{eb.min + dir_A * t_max, eb.max + dir_A * t_max});
+    const Aabb eb = swept_to(Aabb{p0.cwiseMin(p1), p0.cwiseMax(p1)}, reach());
     near.clear();
     QueryBox(fixed_a, eb, &near);
     const Vector3d e1 = p1 - p0;

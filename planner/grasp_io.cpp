@@ -39,15 +39,6 @@ Eigen::VectorXd ReadVecX(const json& j) {
   return v;
 }
 
-json CountsToJson(const FilterCounts& c) {
-  return json{{"generated", c.generated},
-              {"contacts_failed", c.contacts_failed},
-              {"collision_failed", c.collision_failed},
-              {"reachability_failed", c.reachability_failed},
-              {"reachability_skipped", c.reachability_skipped},
-              {"force_closure_failed", c.force_closure_failed},
-              {"feasible", c.feasible}};
-}
 
 FilterCounts CountsFromJson(const json& j) {
   FilterCounts c;
@@ -57,6 +48,7 @@ FilterCounts CountsFromJson(const json& j) {
   c.reachability_failed = IntFieldOr(j, "reachability_failed", 0);
   c.reachability_skipped = IntFieldOr(j, "reachability_skipped", 0);
   c.force_closure_failed = IntFieldOr(j, "force_closure_failed", 0);
+  c.duplicates = IntFieldOr(j, "duplicates", 0);
   c.feasible = IntFieldOr(j, "feasible", 0);
   return c;
 }
@@ -70,6 +62,17 @@ GraspCandidate ExternalCandidate(int id, const Eigen::Isometry3d& X_OG, double o
 }
 
 }  // namespace
+
+json CountsToJson(const FilterCounts& c) {
+  return json{{"generated", c.generated},
+              {"contacts_failed", c.contacts_failed},
+              {"collision_failed", c.collision_failed},
+              {"reachability_failed", c.reachability_failed},
+              {"reachability_skipped", c.reachability_skipped},
+              {"force_closure_failed", c.force_closure_failed},
+              {"duplicates", c.duplicates},
+              {"feasible", c.feasible}};
+}
 
 const char* VerdictName(Verdict v) {
   switch (v) {

@@ -76,6 +76,8 @@ struct GraspFile {
 nlohmann::json GraspFileToJson(const GraspFile& file);
 nlohmann::json CandidateToJson(const GraspCandidate& c);
 Expected<GraspCandidate> CandidateFromJson(const nlohmann::json& j);
+// A plan's filter counts as grasps.json writes them (the Python module returns the same keys).
+nlohmann::json CountsToJson(const FilterCounts& c);
 
 // Builds the file contents from a plan.
 GraspFile MakeGraspFile(const PlanningProblem& problem, const PlanResult& result, const std::string& gripper_arg,

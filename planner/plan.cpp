@@ -232,6 +232,37 @@ void EvaluateAtPose(const PlanningProblem& problem, const MeshBvh& target_O, con
 
 }  // namespace
 
+void RemoveDuplicateGrasps(double distance, double angle, std::vector<GraspCandidate>* ranked, FilterCounts* counts) {
+  if (!(distance > 0)) return;
+  std::vector<GraspCandidate> kept;
+  kept.reserve(ranked->size());
+  std::vector<size_t> feasible;  // indices into kept
+  // |cos(theta / 2)| of the relative rotation, compared with the quaternions' dot product.
+  const double min_cos_half = std::cos(0.5 * std::min(angle, M_PI));
+  for (auto& c : *ranked) {
+    bool duplicate = false;
+    if (c.filters.feasible()) {
+      const Eigen::Quaterniond q(c.X_OG.linear());
+      for (size_t k : feasible) {
+        const GraspCandidate& b = kept[k];
+        if ((b.X_OG.translation() - c.X_OG.translation()).norm() > distance) continue;
+        if (std::abs(Eigen::Quaterniond(b.X_OG.linear()).dot(q)) >= min_cos_half) {
+          duplicate = true;
+          break;
+        }
+      }
+    }
+    if (duplicate) {
+      counts->duplicates++;
+      counts->feasible--;
+      continue;
+    }
+    if (c.filters.feasible()) feasible.push_back(kept.size());
+    kept.push_back(std::move(c));
+  }
+  *ranked = std::move(kept);
+}
+
 PlanParams SeedFramePlanParams(PlanParams base) {
   base.position_sigma = 0;
   base.position_sigma_rel = 0.03;
@@ -401,6 +432,7 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
     if (ta < 2 && a.score != b.score) return a.score > b.score;
     return a.id < b.id;
   });
+  RemoveDuplicateGrasps(params.duplicate_distance, params.duplicate_angle, &result.candidates, &counts);
   int rank = 0;
   for (auto& c : result.candidates) c.rank = c.filters.feasible() ? rank++ : -1;
 
@@ -417,6 +449,8 @@ PlanResult PlanGrasps(const PlanningProblem& problem, const PlanTarget& target, 
       {"position_sigma_rel", params.position_sigma_rel},
       {"max_stop_short", params.max_stop_short},
       {"collision_margin", params.collision_margin},
+      {"duplicate_distance", params.duplicate_distance},
+      {"duplicate_angle", params.duplicate_angle},
       {"approach_clearance", params.approach_clearance},
       {"ranking_metric", MetricName(params.ranking_metric)},
       {"compute_volume", params.compute_volume},

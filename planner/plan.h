@@ -54,6 +54,10 @@ struct PlanParams {
                                  // (else the candidate fails collision: the frame is not where the hand
                                  // can be); < 0: the hand stops wherever it first nears the object
   double collision_margin = 0.0; // m, clearance required between gripper and obstacles/table/object
+  // A feasible candidate whose palm pose is within these of a better-ranked feasible one is
+  // removed from the result and counted in FilterCounts::duplicates (distance 0: keep them).
+  double duplicate_distance = settings::kDuplicateDistance.default_value;  // m, palm origins
+  double duplicate_angle = settings::kDuplicateAngle.default_value;        // rad, palm rotation
   int threads = 1;               // results are identical for any thread count
   Metric ranking_metric = Metric::kEpsilon;  // score = RankingScore (planner/metrics.h)
   double approach_clearance = 1e-3;  // m, the open hand stops this short of touching the object
@@ -66,6 +70,7 @@ struct PlanParams {
 // extent along each principal axis, and a frame counts only when the open hand reaches it
 // (stops at most 5 mm short of it). Every other field as `base`. docs/paper_outcomes.md.
 PlanParams SeedFramePlanParams(PlanParams base = {});
+
 
 // What to plan on. Contacts and sampling use the target (the whole object or one
 // decomposition component); collision is always checked against the whole object and scene.
@@ -96,8 +101,15 @@ struct FilterCounts {
   int reachability_failed = 0;
   int reachability_skipped = 0;
   int force_closure_failed = 0;
-  int feasible = 0;
+  int duplicates = 0;  // feasible candidates removed as the same grasp as a better one
+  int feasible = 0;    // after duplicates are removed
 };
+
+// Removes from `ranked` (best first) every feasible candidate whose palm origin lies within
+// `distance` of a better feasible candidate's and whose palm is turned from it by at most
+// `angle`: the same grasp, sampled twice. Counts them in counts->duplicates and takes them off
+// counts->feasible. distance <= 0 removes nothing.
+void RemoveDuplicateGrasps(double distance, double angle, std::vector<GraspCandidate>* ranked, FilterCounts* counts);
 
 struct PlanResult {
   std::vector<GraspCandidate> candidates;  // all of them, ranked: feasible first by score

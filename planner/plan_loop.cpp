@@ -165,6 +165,7 @@ PlanResult MergeLoopResult(const PlanLoopResult& looped) {
     result.counts.reachability_failed += step.counts.reachability_failed;
     result.counts.reachability_skipped += step.counts.reachability_skipped;
     result.counts.force_closure_failed += step.counts.force_closure_failed;
+    result.counts.duplicates += step.counts.duplicates;
     result.counts.feasible += step.counts.feasible;
   }
   if (!looped.results.empty()) result.gripper_too_small = looped.results.front().gripper_too_small && !looped.found_feasible;

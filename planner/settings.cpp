@@ -25,7 +25,7 @@ const std::vector<RealSetting>& AllRealSettings() {
                                                 kDensity,  kMass,          kFriction,         kGripForce,
                                                 kProgressPeriod, kDpi,          kGravity6HoldTime, kShakeDuration,
                                                 kPerturbSigmaTranslation, kPerturbSigmaRotation, kPerturbSigmaFriction,
-                                                kPerturbSigmaMass, kPerturbSigmaCom};
+                                                kPerturbSigmaMass, kPerturbSigmaCom, kDuplicateDistance, kDuplicateAngle};
   return rows;
 }
 

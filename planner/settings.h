@@ -58,6 +58,10 @@ inline constexpr IntSetting kThreads{"threads", 1, 1, 256, "", "planner threads 
 inline constexpr RealSetting kPositionSigma{"position_sigma", 0.0, 0.0, false, 10.0, "m", "Gaussian spread of grasp centres (0: uniform over the extent)"};
 inline constexpr RealSetting kPositionSigmaRel{"position_sigma_rel", 0.0, 0.0, false, 10.0, "", "spread as a share of the target's extent"};
 inline constexpr RealSetting kMaxStopShort{"max_stop_short", -1.0, -1.0, false, 10.0, "m", "open hand must reach the sampled centre within this (< 0: off)"};
+inline constexpr RealSetting kDuplicateDistance{"duplicate_distance", 0.002, 0.0, false, 1.0, "m",
+                                                "a feasible grasp whose palm lies this close to a better one's, and turned by at most duplicate_angle, is removed (0: keep duplicates)"};
+inline constexpr RealSetting kDuplicateAngle{"duplicate_angle", 0.0872664625997165, 0.0, false, 3.14159265358979, "rad",
+                                             "palm rotation within which two feasible grasps this close are the same (5 degrees)"};
 inline constexpr RealSetting kLambdaRel{"lambda_rel", 0.01, 0.0, false, 1.0, "", "decomposition concavity limit, share of the bbox diagonal"};
 inline constexpr RealSetting kLambda{"lambda", 0.0, 0.0, false, 10.0, "m", "decomposition concavity limit (the larger of lambda and lambda_rel applies)"};
 inline constexpr IntSetting kMaxParts{"max_parts", 32, 1, 4096, "", "decomposition components at most"};

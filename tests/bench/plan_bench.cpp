@@ -1,6 +1,7 @@
 // Planner figures: contact computation per candidate (hand placement along the approach plus
 // closing every finger onto the object) and plan time for 500 candidates on each Table 1
 // object with the bundled parallel jaw. Run: build/bench/plan_bench
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,49 @@ void BM_Plan500(benchmark::State& state) {
   state.counters["feasible"] = feasible;
 }
 BENCHMARK(BM_Plan500)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// A plan with a real gripper on a YCB scan at the default candidate count (issue 14: <= 2 s of
+// CPU), duplicates removed as plan removes them. The scans and grippers are ../shared/corpus's;
+// the case is skipped when it is absent. Loading the mesh and gripper is not timed (plan does
+// it once per job): load_s gives it.
+struct RealCase {
+  const char* object;
+  const char* mesh;
+  const char* gripper;
+};
+const RealCase kRealCases[] = {
+    {"ycb_025_mug", "nontextured.ply", "franka_hand"},          {"ycb_025_mug", "nontextured.ply", "robotiq_2f85"},
+    {"ycb_006_mustard_bottle", "textured.obj", "franka_hand"},  {"ycb_006_mustard_bottle", "textured.obj", "robotiq_2f85"},
+    {"ycb_003_cracker_box", "nontextured.ply", "franka_hand"},  {"ycb_003_cracker_box", "nontextured.ply", "robotiq_2f85"},
+};
+
+void BM_PlanRealGripperOnYcb(benchmark::State& state) {
+  const RealCase& rc = kRealCases[state.range(0)];
+  const std::string mesh = std::string(GRASPCHECK_SOURCE_DIR) + "/../shared/corpus/objects/" + rc.object + "/" + rc.mesh;
+  Scene scene = SceneFromMesh(mesh);
+  scene.gripper = rc.gripper;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto problem = MakePlanningProblem(scene, LoadOptions{});
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!problem) {
+    state.SkipWithError(("../shared/corpus absent or unreadable: " + problem.error().message).c_str());
+    return;
+  }
+  const PlanParams params;  // the defaults: 200 candidates, duplicates removed
+  int feasible = 0, duplicates = 0;
+  for (auto _ : state) {
+    const PlanResult r = PlanGrasps(*problem, PlanTarget{&problem->object_O, problem->object_mass, -1}, params);
+    feasible = r.counts.feasible;
+    duplicates = r.counts.duplicates;
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+  state.SetLabel(std::string(rc.object) + " (" + std::to_string(problem->object_O.num_triangles()) + " triangles) with " +
+                 rc.gripper + ", " + std::to_string(params.candidates) + " candidates, 1 thread");
+  state.counters["feasible"] = feasible;
+  state.counters["duplicates"] = duplicates;
+  state.counters["load_s"] = load_s;
+}
+BENCHMARK(BM_PlanRealGripperOnYcb)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace graspcheck

@@ -139,8 +139,52 @@ TEST(PlanTest, CountsAddUp) {
   const PlanResult r = PlanWhole(p, 200);
   const auto& k = r.counts;
   EXPECT_EQ(k.generated, 200);
-  EXPECT_EQ(k.contacts_failed + k.collision_failed + k.reachability_failed + k.force_closure_failed + k.feasible, k.generated);
+  EXPECT_EQ(k.contacts_failed + k.collision_failed + k.reachability_failed + k.force_closure_failed + k.duplicates + k.feasible,
+            k.generated);
   EXPECT_EQ(k.reachability_skipped, k.generated - k.contacts_failed - k.collision_failed);
+  EXPECT_EQ(static_cast<int>(r.candidates.size()), k.generated - k.duplicates);
+}
+
+// The same grasp sampled twice is planned once: a feasible candidate within 2 mm and 5 degrees of
+// a better-ranked feasible one is removed; one just outside either bound, or an infeasible one,
+// stays; the 180-degree turn about the approach is another pose, so it stays too.
+TEST(PlanTest, DuplicateGraspsAreRemovedBestFirst) {
+  auto candidate = [](int id, const Vector3d& p, double turn_z, bool feasible) {
+    GraspCandidate c;
+    c.id = id;
+    c.X_OG.translation() = p;
+    c.X_OG.linear() = Eigen::AngleAxisd(turn_z, Vector3d::UnitZ()).toRotationMatrix();
+    c.filters.contacts = c.filters.collision = Verdict::kPass;
+    c.filters.reachability = Verdict::kSkipped;
+    c.filters.force_closure = feasible ? Verdict::kPass : Verdict::kFail;
+    return c;
+  };
+  const double deg = M_PI / 180;
+  std::vector<GraspCandidate> ranked = {
+      candidate(0, Vector3d(0, 0, 0), 0, true),
+      candidate(1, Vector3d(0.0015, 0, 0), 4.9 * deg, true),   // same grasp: removed
+      candidate(2, Vector3d(0.0025, 0, 0), 0, true),           // 2.5 mm away: kept
+      candidate(3, Vector3d(0, 0.001, 0), 5.1 * deg, true),    // turned 5.1 degrees: kept
+      candidate(4, Vector3d(0, 0, 0), M_PI, true),             // fingers swapped: another pose, kept
+      candidate(5, Vector3d(0.0026, 0, 0), 0, true),           // 0.1 mm from id 2: removed
+      candidate(6, Vector3d(0, 0, 0), 0, false),               // infeasible: never a duplicate
+  };
+  FilterCounts counts;
+  counts.feasible = 6;
+  counts.force_closure_failed = 1;
+  RemoveDuplicateGrasps(0.002, 5 * deg, &ranked, &counts);
+  std::vector<int> ids;
+  for (const auto& c : ranked) ids.push_back(c.id);
+  EXPECT_EQ(ids, (std::vector<int>{0, 2, 3, 4, 6}));
+  EXPECT_EQ(counts.duplicates, 2);
+  EXPECT_EQ(counts.feasible, 4);
+  // Distance 0 keeps every candidate.
+  std::vector<GraspCandidate> again = {candidate(0, Vector3d::Zero(), 0, true), candidate(1, Vector3d::Zero(), 0, true)};
+  FilterCounts none;
+  none.feasible = 2;
+  RemoveDuplicateGrasps(0, 5 * deg, &again, &none);
+  EXPECT_EQ(again.size(), 2u);
+  EXPECT_EQ(none.duplicates, 0);
 }
 
 // Whether a point lies inside a capped cylinder (axis z of its frame).

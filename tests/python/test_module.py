@@ -107,7 +107,7 @@ def test_plan_matches_the_plan_command(cli, tmp_path):
     p = gc.plan(MUG, gripper="parallel_jaw", candidates=60, seed=3)
     g = p["grasps"]
     n = len(g["id"])
-    assert n == 60 and g["X_OG"].shape == (n, 4, 4) and p["counts"]["generated"] == 60
+    assert n == 60 - p["counts"]["duplicates"] and g["X_OG"].shape == (n, 4, 4) and p["counts"]["generated"] == 60
     assert all(len(v) == n for k, v in g.items())
     assert g["feasible"].sum() == p["counts"]["feasible"] > 0
     np.testing.assert_array_equal(g["rank"][g["feasible"]], np.arange(p["counts"]["feasible"]))

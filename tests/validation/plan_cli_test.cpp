@@ -43,7 +43,7 @@ TEST(PlanCliTest, WritesGraspsJsonAndSummary) {
   EXPECT_NE(r.out.find("reachability skipped"), std::string::npos) << r.out;
   auto file = ReadGraspFile(dir + "/grasps.json");
   ASSERT_TRUE(file.ok()) << file.error().ToString();
-  EXPECT_EQ(file->candidates.size(), 150u);
+  EXPECT_EQ(static_cast<int>(file->candidates.size()), 150 - file->info.counts.duplicates);  // duplicates removed
   EXPECT_EQ(file->info.seed, 3u);
   EXPECT_EQ(file->info.gripper_name, "parallel_jaw");
   EXPECT_FALSE(file->info.object.mesh_hash.empty());

@@ -87,6 +87,8 @@ int RunPlanCommand(const std::vector<std::string>& argv) {
   p.Real("--position-sigma", settings::kPositionSigma, &position_sigma);
   p.Real("--position-sigma-rel", settings::kPositionSigmaRel, &position_sigma_rel);
   p.Real("--max-stop-short", settings::kMaxStopShort, &max_stop_short);
+  p.Real("--duplicate-distance", settings::kDuplicateDistance, &r.params.duplicate_distance);
+  p.Real("--duplicate-angle", settings::kDuplicateAngle, &r.params.duplicate_angle);
   p.Flag("--compare-orders", &compare_orders, "compare the loop's component orderings");
   p.Int("--seeds", settings::kSeeds, &seeds);
   if (int rc = p.Parse(argv); rc >= 0) return rc;
@@ -120,9 +122,9 @@ int RunPlanCommand(const std::vector<std::string>& argv) {
   for (const auto& g : out->file.candidates)
     if (g.rank == 0) best = g.score;
   std::printf("plan: %s with %s: %d candidates, contacts failed %d, collision failed %d, %s, force closure failed %d, "
-              "feasible %d; best %s %.6g; %.3f s -> %s\n",
+              "duplicates removed %d, feasible %d; best %s %.6g; %.3f s -> %s\n",
               info.object.name.c_str(), out->gripper_name.c_str(), c.generated, c.contacts_failed, c.collision_failed,
-              reach.c_str(), c.force_closure_failed, c.feasible, MetricName(r.params.ranking_metric), best, info.seconds,
+              reach.c_str(), c.force_closure_failed, c.duplicates, c.feasible, MetricName(r.params.ranking_metric), best, info.seconds,
               out->out_path.c_str());
   if (out->gripper_too_small)
     return Fail(kExitFailure, "gripper_too_small: " + out->gripper_name + " cannot close on " + info.object.name +

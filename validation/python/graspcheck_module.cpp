@@ -284,17 +284,9 @@ py::dict PyPlan(const std::string& mesh, const std::string& gripper, int candida
     result = PlanGrasps(problem, PlanTarget{&problem.object_O, problem.object_mass, -1}, params);
   }
   py::dict d = CandidateColumns(result.candidates);
-  py::dict counts;
-  counts["generated"] = result.counts.generated;
-  counts["contacts_failed"] = result.counts.contacts_failed;
-  counts["collision_failed"] = result.counts.collision_failed;
-  counts["reachability_failed"] = result.counts.reachability_failed;
-  counts["reachability_skipped"] = result.counts.reachability_skipped;
-  counts["force_closure_failed"] = result.counts.force_closure_failed;
-  counts["feasible"] = result.counts.feasible;
   py::dict out;
   out["grasps"] = d;
-  out["counts"] = counts;
+  out["counts"] = JsonToPython(CountsToJson(result.counts));
   out["params"] = JsonToPython(result.params);
   out["seconds"] = result.seconds;
   out["gripper_too_small"] = result.gripper_too_small;
