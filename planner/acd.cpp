@@ -39,6 +39,11 @@ constexpr double kNotchTie = 0.05;
 constexpr double kOnHullRel = 1e-6;
 // Two candidate planes are the same when their unit normals differ by less than this (squared).
 constexpr double kSamePlaneNormal2 = 1e-18;
+// Hull excursions are measured within this fraction (they rank leaves; the budget decision is
+// made with the absolute tolerance).
+constexpr double kExcursionRelTol = 0.05;
+// A mesh without notches whose hull exceeds its volume by at most this fraction is convex.
+constexpr double kConvexVolumeRel = 1e-6;
 // A part thinner than this fraction of the object's diagonal (volume over cap area) is a sliver.
 constexpr double kSliverThickness = 0.05;
 
@@ -156,6 +161,7 @@ struct Analysis {
   Vec3 p_worst = Vec3::Zero();  // that bridge sample
   int pocket_faces = 0;
   int bridge_facets = 0;
+  std::vector<int> bridges;    // hull triangles that are bridges
 };
 
 // Length of the shortest path along mesh edges from each vertex to any of the sources, m;
@@ -194,7 +200,7 @@ std::vector<double> PathToSources(const TriangleMesh& mesh, const std::vector<in
   return dist;
 }
 
-Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, double pocket_tol) {
+Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, double pocket_tol, double lambda) {
   Analysis an;
   std::vector<Vec3> normals(mesh.triangles.size());
   for (size_t f = 0; f < mesh.triangles.size(); ++f) normals[f] = FaceNormal(mesh, static_cast<int>(f));
@@ -325,6 +331,8 @@ Expected<Analysis> Analyze(const TriangleMesh& mesh, const AcdParams& params, do
     an.protrusion = acd_internal::MaxDistanceToSurface(samples, mesh, &arg);
     if (arg >= 0) an.p_worst = samples[arg];
   }
+
+  an.bridges = bridges;
 
   // Shortest-path measure: path length over the surface (along mesh edges) from each vertex to
   // the nearest vertex of a bridge (the pockets' rims), by a multi-source Dijkstra.
@@ -550,6 +558,7 @@ void FillNode(AcdNode* node, Analysis&& an, int notches_kept) {
   node->notches = static_cast<int>(an.notches.size());
   node->pocket_faces = an.pocket_faces;
   node->bridge_facets = an.bridge_facets;
+  node->bridges = std::move(an.bridges);
   std::vector<Notch>& ns = an.notches;
   // Highest concavity first; ties by vertex indices so the order never depends on sorting details.
   std::sort(ns.begin(), ns.end(), [](const Notch& x, const Notch& y) {
@@ -834,9 +843,24 @@ Expected<Decomposition> BeginDecomposition(const TriangleMesh& mesh_O, const Acd
   AcdNode root;
   root.mesh_O = mesh_O;
   root.volume = volume;
-  auto an = Analyze(root.mesh_O, params, PocketTolerance(params, d.lambda_used, d.diagonal));
-  if (!an) return an.error();
-  FillNode(&root, std::move(*an), params.notches_tried);
+  // A convex mesh (no notch, and its hull encloses no more than it does) is its own single part:
+  // no analysis of pockets and bridges (a 1M-triangle sphere returns in about a second).
+  bool convex = false;
+  if (FindNotches(mesh_O, params.notch_angle_deg).empty()) {
+    auto hull = acd_internal::QhullHull(mesh_O.vertices);
+    if (hull && MeshVolume(*hull) <= volume * (1 + kConvexVolumeRel)) {
+      root.hull_O = std::move(*hull);
+      root.hull_volume = MeshVolume(root.hull_O);
+      root.concavity = 0;
+      root.excursion = 0;
+      convex = true;
+    }
+  }
+  if (!convex) {
+    auto an = Analyze(root.mesh_O, params, PocketTolerance(params, d.lambda_used, d.diagonal), d.lambda_used);
+    if (!an) return an.error();
+    FillNode(&root, std::move(*an), params.notches_tried);
+  }
   d.nodes.push_back(std::move(root));
   d.leaves = {0};
   d.converged = d.nodes[0].concavity <= d.lambda_used;
@@ -844,13 +868,22 @@ Expected<Decomposition> BeginDecomposition(const TriangleMesh& mesh_O, const Acd
   return d;
 }
 
-Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
+namespace {
+// SplitComponent, cutting any leaf more concave than split_lambda (the budget cuts leaves that
+// are within the concavity tolerance but whose hulls stray or add too much volume).
+Expected<std::vector<int>> SplitLeaf(Decomposition* d, int node_id, double split_lambda);
+}  // namespace
+
+Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) { return SplitLeaf(d, node_id, d->lambda_used); }
+
+namespace {
+Expected<std::vector<int>> SplitLeaf(Decomposition* d, int node_id, double split_lambda) {
   const auto t0 = Clock::now();
   if (node_id < 0 || node_id >= static_cast<int>(d->nodes.size()) || !d->nodes[node_id].children.empty()) {
     return MakeError(ErrorCode::kInvalidArgument, "SplitComponent: not a leaf node");
   }
   std::vector<int> new_leaves;
-  if (d->nodes[node_id].concavity <= d->lambda_used || d->nodes[node_id].final) return new_leaves;
+  if (d->nodes[node_id].concavity <= split_lambda || d->nodes[node_id].final) return new_leaves;
   const AcdParams& params = d->params;
   const double pocket_tol = PocketTolerance(params, d->lambda_used, d->diagonal);
   AcdIteration it;
@@ -885,7 +918,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
   for (const auto& [group, with_axes] : groups) {
     if (chosen || fallback) break;
     // A notch within tolerance is still cut when the component is concave by its bridges.
-    if (group.front()->concavity <= d->lambda_used && top.front().concavity > d->lambda_used) continue;
+    if (group.front()->concavity <= split_lambda && top.front().concavity > split_lambda) continue;
     struct Candidate { CutPlane plane; double score; double area; double below; int index; const Notch* notch; };
     std::vector<Candidate> cands;
     for (const Notch* np : group) {
@@ -1000,7 +1033,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
       int pieces = 0;
       for (const auto* side : {&split->below, &split->above}) {
         for (const auto& p : *side) {
-          auto an = Analyze(p, params, pocket_tol);
+          auto an = Analyze(p, params, pocket_tol, d->lambda_used);
           ++pieces;
           if (an) {
             double c = an->notches.empty() ? 0.0 : an->protrusion;
@@ -1056,7 +1089,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
       Expected<Analysis> an = piece < chosen_analysis.size()
                                   ? (chosen_analysis[piece] ? Expected<Analysis>(std::move(*chosen_analysis[piece]))
                                                             : Expected<Analysis>(MakeError(ErrorCode::kZeroVolume, "part too flat for a hull")))
-                                  : Analyze(child.mesh_O, params, pocket_tol);
+                                  : Analyze(child.mesh_O, params, pocket_tol, d->lambda_used);
       if (!an) {
         // A part too flat for a hull: keep it as its own (final) component with its mesh as hull.
         child.hull_O = child.mesh_O;
@@ -1089,6 +1122,7 @@ Expected<std::vector<int>> SplitComponent(Decomposition* d, int node_id) {
   for (int l : d->leaves) if (d->nodes[l].concavity > d->lambda_used) d->converged = false;
   return new_leaves;
 }
+}  // namespace
 
 Expected<Decomposition> DecomposeConvex(const TriangleMesh& mesh_O, const AcdParams& params) {
   const auto t0 = Clock::now();
@@ -1123,6 +1157,152 @@ Expected<Decomposition> DecomposeConvex(const TriangleMesh& mesh_O, const AcdPar
   for (int l : d.leaves) if (d.nodes[l].concavity > d.lambda_used) d.converged = false;
   d.seconds = Seconds(t0, Clock::now());
   return d;
+}
+
+}  // namespace graspcheck
+
+namespace graspcheck {
+namespace {
+
+// One decomposition driven by the budget, with the given cut settings.
+Expected<Decomposition> BudgetRun(const TriangleMesh& mesh_O, const FidelityBudget& budget, AcdParams params) {
+  const auto t0 = Clock::now();
+  const double diagonal = ComputeAabb(mesh_O).diagonal();
+  const double hb = budget.Hausdorff(diagonal);
+  params.max_parts = budget.max_hulls;
+  params.lambda = hb;  // concavity within the budget distance is not cut for its own sake
+  params.lambda_rel = 0;
+  auto begun = BeginDecomposition(mesh_O, params);
+  if (!begun) return begun.error();
+  Decomposition d = std::move(*begun);
+  d.budget_hausdorff = hb;
+  const double split_lambda = kConvexTolRel * d.diagonal;
+  const double max_volume = budget.volume_ratio * d.object_volume;
+  auto hull_sum = [&] {
+    double s = 0;
+    for (int l : d.leaves) s += d.nodes[l].hull_volume;
+    return s;
+  };
+  const double pocket_tol = PocketTolerance(params, d.lambda_used, d.diagonal);
+  // A leaf's excursion, measured once (only leaves within the concavity tolerance need it).
+  auto excursion = [&](int l) {
+    AcdNode& n = d.nodes[l];
+    if (n.excursion < 0) {
+      n.excursion = 0;
+      if (!n.bridges.empty()) {
+        const std::vector<std::vector<int>> facets = {n.bridges};
+        n.excursion = acd_internal::UnionToSurfaceDistance({n.hull_O}, &facets, n.mesh_O, pocket_tol, hb, -1, kExcursionRelTol).upper;
+      }
+    }
+    return n.excursion;
+  };
+  bool capped = false;
+  for (;;) {
+    int pick = -1;
+    // First, as DecomposeConvex, the most concave leaf beyond the budget distance (its hull is
+    // sure to stray: no need to measure it)...
+    for (int l : d.leaves) {
+      const AcdNode& n = d.nodes[l];
+      if (!n.final && n.concavity > hb && (pick < 0 || n.concavity > d.nodes[pick].concavity)) pick = l;
+    }
+    // ...then the hull that strays farthest beyond it...
+    if (pick < 0) {
+      for (int l : d.leaves) {
+        if (d.nodes[l].final || excursion(l) <= hb) continue;
+        if (pick < 0 || d.nodes[l].excursion > d.nodes[pick].excursion) pick = l;
+      }
+    }
+    // ...then, while the hulls hold too much volume, the one that adds the most.
+    if (pick < 0 && hull_sum() > max_volume) {
+      double most = kConvexVolumeRel * d.object_volume;
+      for (int l : d.leaves) {
+        const AcdNode& n = d.nodes[l];
+        if (!n.final && n.hull_volume - n.volume > most) {
+          most = n.hull_volume - n.volume;
+          pick = l;
+        }
+      }
+    }
+    if (pick < 0) break;
+    if (static_cast<int>(d.leaves.size()) >= budget.max_hulls) {
+      capped = true;
+      break;
+    }
+    const size_t nodes_before = d.nodes.size();
+    const auto leaves_before = d.leaves;
+    auto r = SplitLeaf(&d, pick, split_lambda);
+    if (!r) return r.error();
+    if (r->empty()) {
+      d.nodes[pick].final = true;  // nothing left to cut through: kept, and reported below
+      continue;
+    }
+    if (static_cast<int>(d.leaves.size()) > budget.max_hulls) {
+      d.nodes.resize(nodes_before);
+      d.nodes[pick].children.clear();
+      d.nodes[pick].iteration = -1;
+      d.leaves = leaves_before;
+      d.iterations.back().children.clear();
+      d.iterations.back().skipped.push_back("split undone: it would exceed max_hulls");
+      capped = true;
+      break;
+    }
+  }
+  d.hull_volume_sum = hull_sum();
+  d.max_excursion = 0;
+  for (int l : d.leaves) d.max_excursion = std::max(d.max_excursion, excursion(l));
+  d.budget_met = d.max_excursion <= hb && d.hull_volume_sum <= max_volume;
+  d.converged = d.budget_met;
+  char buf[200];
+  if (capped) {
+    std::snprintf(buf, sizeof buf, "%s: %d hulls reached before the budget was met (excursion %.3g mm, budget %.3g mm; "
+                  "hull volume %.3f x the mesh, budget %.2f)", kHullCapWarning, budget.max_hulls, d.max_excursion * 1e3, hb * 1e3,
+                  d.hull_volume_sum / d.object_volume, budget.volume_ratio);
+    d.warnings.push_back(buf);
+  } else if (!d.budget_met) {
+    std::snprintf(buf, sizeof buf, "%s: no valid cut brings every hull within the budget (excursion %.3g mm, budget %.3g mm; "
+                  "hull volume %.3f x the mesh, budget %.2f)", kBudgetNotMetWarning, d.max_excursion * 1e3, hb * 1e3,
+                  d.hull_volume_sum / d.object_volume, budget.volume_ratio);
+    d.warnings.push_back(buf);
+  }
+  d.seconds = Seconds(t0, Clock::now());
+  return d;
+}
+
+// How far a decomposition is from its budget: <= 1 when met.
+double BudgetExcess(const Decomposition& d, const FidelityBudget& budget) {
+  return std::max(d.max_excursion / d.budget_hausdorff, d.hull_volume_sum / (budget.volume_ratio * d.object_volume));
+}
+
+}  // namespace
+
+Expected<Decomposition> DecomposeWithinBudget(const TriangleMesh& mesh_O, const FidelityBudget& budget) {
+  if (!(budget.hausdorff > 0) || !(budget.hausdorff_rel >= 0) || !(budget.volume_ratio >= 1) || budget.max_hulls < 1) {
+    return MakeError(ErrorCode::kInvalidArgument, "fidelity budget: hausdorff > 0, hausdorff_rel >= 0, volume_ratio >= 1, max_hulls >= 1");
+  }
+  const auto t0 = Clock::now();
+  // The seed's cut (planes through the notch, smallest cap) first: cheap, and few parts on most shapes.
+  AcdParams notch;
+  auto a = BudgetRun(mesh_O, budget, notch);
+  if (!a) return a.error();
+  a->strategy = "notch";
+  if (a->budget_met) return a;
+  // Escalate: planes from the principal axes, chosen by lookahead (staves and bands of a shell).
+  AcdParams axes;
+  axes.family = CutFamily::kAxes;
+  axes.criterion = CutCriterion::kLookahead;
+  axes.lookahead_candidates = 16;
+  auto b = BudgetRun(mesh_O, budget, axes);
+  if (b) {
+    b->strategy = "axes-lookahead";
+    const bool take_b = b->budget_met ? (!a->budget_met || b->leaves.size() < a->leaves.size())
+                                      : (!a->budget_met && BudgetExcess(*b, budget) < BudgetExcess(*a, budget));
+    if (take_b) {
+      b->seconds = Seconds(t0, Clock::now());
+      return b;
+    }
+  }
+  a->seconds = Seconds(t0, Clock::now());
+  return a;
 }
 
 }  // namespace graspcheck

@@ -4,6 +4,7 @@
 // All geometry in the object frame O, metres.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,22 @@ struct AcdParams {
   bool bridge_protrusion = true;
 };
 
+// How faithful a collision shape must be to its mesh. The compound (union of hulls) must stay
+// within `Hausdorff(diagonal)` of the mesh surface (one-sided: from the compound's boundary to the
+// mesh), and for a closed mesh its volume within volume_ratio x the mesh's. The hull count is
+// whatever this needs; max_hulls is only a safety limit (reaching it is warned, kHullCapWarning).
+struct FidelityBudget {
+  double hausdorff = 1e-3;        // m
+  double hausdorff_rel = 0.005;   // of the bbox diagonal; the larger of the two applies
+  double volume_ratio = 1.10;     // compound volume / mesh volume (closed meshes)
+  int max_hulls = 64;
+  double Hausdorff(double diagonal) const { return std::max(hausdorff, hausdorff_rel * diagonal); }
+};
+// The named warning when max_hulls stopped the decomposition before the budget was met.
+inline constexpr const char* kHullCapWarning = "hull-cap-reached";
+// The named warning when no valid cut could bring a component within the budget.
+inline constexpr const char* kBudgetNotMetWarning = "fidelity-budget-not-met";
+
 // One cutting plane: points p with normal.dot(p) == offset. The "below" side (normal.dot(p) <
 // offset) is the first child, "above" the second.
 struct CutPlane {
@@ -87,6 +104,10 @@ struct AcdNode {
   double volume = 0;        // m^3 (of mesh_O)
   double hull_volume = 0;   // m^3
   double concavity = 0;     // m, the largest notch concavity, or bridge protrusion (0 for a convex component)
+  // m, hull excursion: the largest distance from the hull's bridge facets to the component's
+  // surface (DecomposeWithinBudget measures it when it needs it; -1 = not measured)
+  double excursion = -1;
+  std::vector<int> bridges;  // hull triangles that are bridges (not on the surface)
   int depth = 0;            // 0 = the whole object
   int parent = -1;
   std::vector<int> children;  // empty for a leaf; two, or more when a side fell apart
@@ -122,6 +143,12 @@ struct Decomposition {
   double seconds = 0;            // total time
   bool converged = false;        // every leaf has concavity <= lambda_used
   std::vector<std::string> warnings;
+  // Filled by DecomposeWithinBudget:
+  double budget_hausdorff = 0;   // m, the budget's distance for this object
+  double hull_volume_sum = 0;    // m^3, sum of the leaves' hull volumes (>= the compound's volume)
+  double max_excursion = 0;      // m, the largest leaf excursion (bounds the compound's distance)
+  bool budget_met = false;
+  std::string strategy;          // which cut family/criterion produced it ("notch", "axes-lookahead")
 };
 
 // Validates the mesh (closed, manifold, positive volume) and analyses it as the root node.
@@ -136,6 +163,14 @@ Expected<std::vector<int>> SplitComponent(Decomposition* decomposition, int node
 // The whole decomposition: repeatedly splits the leaf of highest concavity until every leaf is
 // within tolerance or max_parts is reached. Deterministic.
 Expected<Decomposition> DecomposeConvex(const TriangleMesh& mesh_O, const AcdParams& params);
+
+// A decomposition whose hulls meet the fidelity budget: splits the leaf whose hull strays
+// farthest from its surface while any strays beyond the budget distance, then the leaf whose hull
+// adds the most volume while the hulls' total exceeds volume_ratio x the mesh volume. The cut
+// family is chosen per object: the seed's notch planes first, then, when they miss the budget
+// or need more hulls, the axis family with lookahead (thin-walled shells); the better one is kept.
+// A convex mesh returns at once as one part. Deterministic.
+Expected<Decomposition> DecomposeWithinBudget(const TriangleMesh& mesh_O, const FidelityBudget& budget = {});
 
 // --- Building blocks, exposed for tests and benchmarks ---
 

@@ -318,6 +318,116 @@ double MaxDistanceToSurface(const std::vector<Eigen::Vector3d>& points, const Tr
   }
   return m;
 }
+
+DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in, const std::vector<std::vector<int>>* facets,
+                                      const TriangleMesh& surface, double tol, double floor, double stop_above,
+                                      double rel_tol) {
+  if (hulls_in.empty() || surface.triangles.empty()) return {};
+  const TriangleBvh bvh(Soup(surface));
+  // The hulls as plane sets, for "inside another hull" (only needed with several hulls).
+  std::vector<Convex> others;
+  if (hulls_in.size() > 1) {
+    for (const auto& h : hulls_in) {
+      Convex c;
+      c.mesh = h;
+      c.box = ComputeAabb(h);
+      for (size_t f = 0; f < h.triangles.size(); ++f) {
+        const Vec3 n = TriangleNormal(h, static_cast<int>(f));
+        if (n.squaredNorm() == 0) continue;
+        c.n.push_back(n);
+        c.d.push_back(n.dot(h.vertices[h.triangles[f][0]]));
+      }
+      others.push_back(std::move(c));
+    }
+  }
+  const double diag = std::max(1e-12, ComputeAabb(surface).diagonal());
+  const double step = 1e-7 * diag, inside_tol = 1e-9 * diag;
+  // A point of hull `self`'s facet (outward n) is covered, not on the union's boundary, when a
+  // small step outwards is still inside another hull: returns that hull, or -1.
+  auto cover = [&](const Vec3& p, const Vec3& n, size_t self) {
+    const Vec3 q = p + step * n;
+    for (size_t j = 0; j < others.size(); ++j) {
+      if (j == self) continue;
+      const Convex& c = others[j];
+      if ((c.box.min.array() - step > q.array()).any() || (q.array() > c.box.max.array() + step).any()) continue;
+      if (c.Outside(q) <= inside_tol) return static_cast<int>(j);
+    }
+    return -1;
+  };
+  struct Tri { Vec3 v[3]; double d[3]; int in[3]; };
+  double best = 0;
+  std::vector<Tri> stack;
+  const int e[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  for (size_t k = 0; k < hulls_in.size(); ++k) {
+    const TriangleMesh& h = hulls_in[k];
+    std::vector<int> all;
+    const std::vector<int>* list = facets ? &(*facets)[k] : nullptr;
+    if (!list) {
+      all.resize(h.triangles.size());
+      std::iota(all.begin(), all.end(), 0);
+      list = &all;
+    }
+    for (int f : *list) {
+      const Vec3 n = TriangleNormal(h, f);
+      if (n.squaredNorm() == 0) continue;
+      // True distances bound the facet (Lipschitz); only uncovered points count towards best.
+      auto measure = [&](Tri* t, int i) {
+        // A point nearer than the pruning threshold cannot raise the result: the search may stop
+        // at any triangle within it (the value is then an upper bound, still sound for pruning).
+        // Half the threshold leaves the Lipschitz bound room to prune (edge / sqrt(3) <= the rest).
+        const double early = 0.5 * std::max(best * (1 + rel_tol) + tol, floor);
+        t->d[i] = bvh.Distance(t->v[i], early);
+        t->in[i] = others.empty() ? -1 : cover(t->v[i], n, k);
+        if (t->in[i] < 0 && t->d[i] > early) best = std::max(best, t->d[i]);  // exact above `early`
+      };
+      Tri t;
+      for (int i = 0; i < 3; ++i) {
+        t.v[i] = h.vertices[h.triangles[f][i]];
+        measure(&t, i);
+      }
+      stack.push_back(t);
+      while (!stack.empty()) {
+        if (stop_above > 0 && best > stop_above) return {best, std::numeric_limits<double>::infinity()};
+        const Tri c = stack.back();
+        stack.pop_back();
+        if (c.in[0] >= 0) {  // wholly inside one convex hull: covered
+          const Convex& o = others[c.in[0]];
+          if ((c.in[1] == c.in[0] || o.Outside(c.v[1] + step * n) <= inside_tol) &&
+              (c.in[2] == c.in[0] || o.Outside(c.v[2] + step * n) <= inside_tol)) {
+            continue;
+          }
+        }
+        const double edge = std::sqrt(std::max({(c.v[0] - c.v[1]).squaredNorm(), (c.v[1] - c.v[2]).squaredNorm(),
+                                                (c.v[2] - c.v[0]).squaredNorm()}));
+        const double upper = std::max({c.d[0], c.d[1], c.d[2]}) + edge / std::sqrt(3.0);
+        if (upper <= std::max(best * (1 + rel_tol) + tol, floor)) continue;
+        if (edge < 1e-9 * diag) continue;  // below any resolution that matters
+        Tri m;  // edge midpoints m01, m12, m20
+        for (int i = 0; i < 3; ++i) {
+          m.v[i] = 0.5 * (c.v[e[i][0]] + c.v[e[i][1]]);
+          measure(&m, i);
+        }
+        auto sub = [&](int a, int b, int cc, bool am, bool bm, bool cm) {
+          Tri s;
+          const int idx[3] = {a, b, cc};
+          const bool mid[3] = {am, bm, cm};
+          for (int i = 0; i < 3; ++i) {
+            const Tri& from = mid[i] ? m : c;
+            s.v[i] = from.v[idx[i]];
+            s.d[i] = from.d[idx[i]];
+            s.in[i] = from.in[idx[i]];
+          }
+          stack.push_back(s);
+        };
+        sub(0, 0, 2, false, true, true);   // v0, m01, m20
+        sub(0, 1, 1, true, false, true);   // m01, v1, m12
+        sub(2, 1, 2, true, true, false);   // m20, m12, v2
+        sub(0, 1, 2, true, true, true);    // m01, m12, m20
+      }
+    }
+  }
+  return {best, std::max(best * (1 + rel_tol) + tol, floor)};
+}
 }  // namespace acd_internal
 
 double ConvexUnionVolume(const std::vector<TriangleMesh>& hulls_O, int resolution) {

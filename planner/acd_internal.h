@@ -25,4 +25,20 @@ bool TriangulateCap(const std::vector<Eigen::Vector2d>& points_2d,
 // Largest distance from any of the points to the mesh surface (a BVH over its triangles), m.
 double MaxDistanceToSurface(const std::vector<Eigen::Vector3d>& points, const TriangleMesh& mesh, int* argmax = nullptr);
 
+// The largest distance from the boundary of the union of convex hulls to `surface`, by branch and
+// bound over the hulls' facets (distance is 1-Lipschitz: a facet whose vertex distances plus
+// longest edge / sqrt(3) stay below the best found cannot hold a farther point). A facet part
+// inside another hull is not on the union's boundary and is skipped. facets[k]: which facets of
+// hulls[k] to test (a null pointer = all). Facets whose bound is within
+// max(best * (1 + rel_tol) + tol, floor) are not refined: the true distance lies in
+// [lower, upper], upper = max(lower * (1 + rel_tol) + tol, floor).
+// With stop_above > 0 the search ends once a point farther than stop_above is found.
+struct DistanceBounds {
+  double lower = 0;  // m, attained at a point found
+  double upper = 0;  // m, no point is farther
+};
+DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls, const std::vector<std::vector<int>>* facets,
+                                      const TriangleMesh& surface, double tol, double floor = 0, double stop_above = -1,
+                                      double rel_tol = 0);
+
 }  // namespace graspcheck::acd_internal

@@ -1,7 +1,11 @@
 #include "planner/decomposition_io.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "planner/file_io.h"
 #include "planner/mesh_io.h"
@@ -11,6 +15,9 @@ namespace graspcheck {
 namespace {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// What WriteDecomposition puts first in every part file.
+constexpr const char* kPartComment = "# graspcheck decomposition component";
 
 }  // namespace
 
@@ -24,6 +31,75 @@ std::string ComponentHullObjName(int k) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "component_%03d_hull.obj", k);
   return buf;
+}
+
+bool IsDecompositionPart(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  return in && std::getline(in, line) && line.rfind(kPartComment, 0) == 0;
+}
+
+Expected<std::vector<TriangleMesh>> ReadHullsObj(const std::string& path, double scale) {
+  auto text = ReadFile(path);
+  if (!text) return text.error();
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::vector<Eigen::Vector3i>> groups(1);
+  bool named = false;
+  std::istringstream in(*text);
+  std::string line;
+  int line_no = 0;
+  auto parse_error = [&](const std::string& why) {
+    return MakeError(ErrorCode::kUnreadableFormat, path + ":" + std::to_string(line_no) + ": " + why);
+  };
+  while (std::getline(in, line)) {
+    ++line_no;
+    std::istringstream ls(line);
+    std::string tag;
+    if (!(ls >> tag) || tag[0] == '#') continue;
+    if (tag == "v") {
+      double x, y, z;
+      if (!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return parse_error("bad vertex");
+      vertices.emplace_back(scale * x, scale * y, scale * z);
+    } else if (tag == "o" || tag == "g") {
+      // A new hull starts at each object or group that holds faces.
+      if (!groups.back().empty()) groups.emplace_back();
+      named = true;
+    } else if (tag == "f") {
+      std::vector<int> idx;
+      std::string tok;
+      while (ls >> tok) {
+        const long v = std::strtol(tok.c_str(), nullptr, 10);  // "a", "a/b", "a//c", "a/b/c"
+        const long n = static_cast<long>(vertices.size());
+        const long i = v > 0 ? v - 1 : n + v;  // negative: relative to the last vertex
+        if (v == 0 || i < 0 || i >= n) return parse_error("face index out of range");
+        idx.push_back(static_cast<int>(i));
+      }
+      if (idx.size() < 3) return parse_error("a face needs three vertices");
+      for (size_t k = 1; k + 1 < idx.size(); ++k) groups.back().emplace_back(idx[0], idx[k], idx[k + 1]);
+    }
+  }
+  std::vector<TriangleMesh> hulls;
+  for (const auto& g : groups) {
+    if (g.empty()) continue;
+    TriangleMesh m;
+    std::map<int, int> remap;
+    for (const auto& t : g) {
+      Eigen::Vector3i r;
+      for (int k = 0; k < 3; ++k) {
+        auto [it, fresh] = remap.emplace(t[k], static_cast<int>(m.vertices.size()));
+        if (fresh) m.vertices.push_back(vertices[t[k]]);
+        r[k] = it->second;
+      }
+      m.triangles.push_back(r);
+    }
+    if (named) {
+      hulls.push_back(std::move(m));
+    } else {
+      for (auto& c : ConnectedComponents(m)) hulls.push_back(std::move(c));
+    }
+  }
+  if (hulls.empty()) return MakeError(ErrorCode::kEmptyMesh, path + ": no faces");
+  return hulls;
 }
 
 nlohmann::json DecompositionToJson(const Decomposition& d) {

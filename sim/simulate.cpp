@@ -908,6 +908,17 @@ TrialRecord RunTrial(const SimContext& ctx, const GraspCandidate& grasp, const s
   rec.sim_params["grip_force_used"] = ctx.grip_force;
   rec.sim_params["friction_used"] = ctx.friction;
   rec.sim_params["object_pieces"] = static_cast<int>(ctx.object_pieces.size());
+  {  // how faithful the simulated shape is to the mesh (issue 13)
+    const CollisionShape& shape = ctx.object.shape;
+    rec.sim_params["collision_shape"] = {{"hulls", static_cast<int>(shape.pieces.size())},
+                                         {"volume_ratio", shape.volume_ratio},
+                                         {"hausdorff", shape.hausdorff},
+                                         {"budget_hausdorff", shape.budget_hausdorff},
+                                         {"budget_volume_ratio", shape.budget_volume_ratio},
+                                         {"budget_met", shape.budget_met},
+                                         {"source", shape.source},
+                                         {"warnings", shape.warnings}};
+  }
   rec.sim_params["contact_breaking_threshold"] = gContactBreakingThreshold;
   if (auto st = CheckProtocols(protocols); !st.ok()) {
     rec.error = st.error().ToString();

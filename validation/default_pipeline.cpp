@@ -122,7 +122,7 @@ Status CompleteUnitState(const Suite& suite, const SuiteUnit& unit, UnitState* s
 // units/<key>/planned.json: everything a unit's trials and figures need, bit for bit
 // (poses as matrices, not quaternions), written when planning finished; resume reloads it
 // instead of planning again.
-constexpr int kPlannedFormat = 1;
+constexpr int kPlannedFormat = 2;  // 2: the shape records its fidelity (issue 13)
 constexpr const char* kPlannedFile = "planned.json";
 
 nlohmann::json MeshToJson(const TriangleMesh& m) {
@@ -166,7 +166,10 @@ nlohmann::json PlannedToJson(const UnitState& st, const PlannedUnit& pu) {
           {"info", ToJson(pu.info)},
           {"candidates", candidates},
           {"shape", {{"pieces", pieces}, {"mesh_volume", shape.mesh_volume}, {"pieces_volume", shape.pieces_volume},
-                     {"added_volume_fraction", shape.added_volume_fraction}}},
+                     {"added_volume_fraction", shape.added_volume_fraction}, {"volume_ratio", shape.volume_ratio},
+                     {"hausdorff", shape.hausdorff}, {"budget_hausdorff", shape.budget_hausdorff},
+                     {"budget_volume_ratio", shape.budget_volume_ratio}, {"budget_met", shape.budget_met},
+                     {"source", shape.source}, {"warnings", shape.warnings}}},
           {"figure_parts", parts}};
 }
 
@@ -207,6 +210,14 @@ Expected<PlannedUnit> LoadPlanStage(const Suite& suite, const SuiteUnit& unit, c
     state->sim_object.shape.mesh_volume = shape.at("mesh_volume").get<double>();
     state->sim_object.shape.pieces_volume = shape.at("pieces_volume").get<double>();
     state->sim_object.shape.added_volume_fraction = shape.at("added_volume_fraction").get<double>();
+    auto& sh = state->sim_object.shape;
+    sh.volume_ratio = shape.at("volume_ratio").get<double>();
+    sh.hausdorff = shape.at("hausdorff").get<double>();
+    sh.budget_hausdorff = shape.at("budget_hausdorff").get<double>();
+    sh.budget_volume_ratio = shape.at("budget_volume_ratio").get<double>();
+    sh.budget_met = shape.at("budget_met").get<bool>();
+    sh.source = shape.at("source").get<std::string>();
+    sh.warnings = shape.at("warnings").get<std::vector<std::string>>();
     for (const auto& part : j.at("figure_parts")) {
       state->part_meshes.push_back(MeshFromJson(part.at("mesh_O")));
       state->part_hulls.push_back(MeshFromJson(part.at("hull_O")));
@@ -275,12 +286,13 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
 
   // The simulator's collision shape: the decomposition's hulls when the loop made one, else
   // the object's own decomposition (a non-convex object must not be simulated as its hull).
+  // Legacy merging until the baseline is refreshed; the fidelity is recorded either way.
   Expected<CollisionShape> shape = MakeError(ErrorCode::kInternal, "no shape");
   if (decomposition) {
-    shape = MakeCollisionShape(*decomposition);
+    shape = MakeCollisionShape(*decomposition, CollisionShapeParams::Legacy());
   } else {
     auto d = DecomposeConvex(state->problem.object_O, PlanLoopParams::DefaultLoopAcdParams());
-    shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(state->problem.object_O);
+    shape = d ? MakeCollisionShape(*d, CollisionShapeParams::Legacy()) : MakeHullCollisionShape(state->problem.object_O);
   }
   if (!shape) return shape.error();
   state->sim_object.shape = std::move(*shape);
@@ -311,6 +323,8 @@ Expected<PlannedUnit> PlanStage(const Suite& suite, const SuiteUnit& unit, const
                               {"gripper", state->problem.gripper->profile.name},
                               {"gripper_urdf_hash", HashFileHex(state->problem.gripper->profile.urdf_path)}}}};
   pu.info.warnings = state->problem.warnings;
+  for (const auto& w : state->sim_object.shape.warnings) pu.info.warnings.push_back("collision shape: " + w);
+  if (!state->sim_object.shape.budget_met) pu.info.warnings.push_back(FidelityBudgetNote(state->sim_object.shape));
   for (const auto& n : loop_result->notes) pu.info.warnings.push_back(n);
   const std::string abs_unit = (fs::path(out_dir) / unit_dir).string();
   if (auto s = MakeDirectories(abs_unit); !s) return s.error();

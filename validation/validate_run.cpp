@@ -9,6 +9,7 @@
 
 #include "planner/acd.h"
 #include "planner/collision_shape.h"
+#include "planner/decomposition_io.h"
 #include "planner/file_io.h"
 #include "planner/grasp_io.h"
 #include "planner/plan.h"
@@ -128,18 +129,31 @@ Expected<ValidationJob> BuildJob(const Scene& scene, std::vector<GraspCandidate>
   job.object.mass = problem->object_mass;
   job.object.rho = problem->rho;
   job.object.mesh_O = problem->object_O;  // the start is judged on the exact mesh
-  // The simulator's shape: decomposition hulls (a non-convex object is not its hull), falling
-  // back to one hull when the decomposition fails (e.g. an open scan).
+  // The simulator's shape: within the fidelity budget (planner/collision_shape.h), the convex
+  // hull on request, or hulls made elsewhere (--collision FILE.obj, one object or group per hull,
+  // in the object's units). A shape that misses the budget is warned about, never silently.
   Expected<CollisionShape> shape = MakeError(ErrorCode::kInternal, "no collision shape");
   if (collision == "acd") {
+    // Today's default, kept until the baseline is refreshed: the planner's decomposition,
+    // merged to 16 pieces; its fidelity is measured and warned about like any other shape.
     auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-    if (d) shape = MakeCollisionShape(*d);
+    if (d) shape = MakeCollisionShape(*d, CollisionShapeParams::Legacy());
     if (!shape && notes) notes->push_back("decomposition failed (" + (d ? shape.error().ToString() : d.error().ToString()) +
                                           "): simulating the convex hull");
-  } else if (collision != "hull") {
-    return MakeError(ErrorCode::kInvalidArgument, "--collision must be acd or hull");
+    if (!shape) shape = MakeHullCollisionShape(problem->object_O);
+  } else if (collision == "budget") {
+    shape = MakeSimulationShape(problem->object_O);
+  } else if (collision == "hull") {
+    shape = MakeHullCollisionShape(problem->object_O);
+  } else {
+    auto hulls = ReadHullsObj(collision, scene.object_scale);
+    if (!hulls) return MakeError(hulls.error().code, "--collision: " + hulls.error().message);
+    shape = CollisionShapeFromHulls(*hulls, problem->object_O, collision);
   }
-  if (!shape) shape = MakeHullCollisionShape(problem->object_O);
+  if (shape && notes) {
+    for (const auto& w : shape->warnings) notes->push_back("collision shape: " + w);
+    if (!shape->budget_met) notes->push_back(FidelityBudgetNote(*shape));
+  }
   if (!shape) return shape.error();
   job.object.shape = std::move(*shape);
   job.object_O = problem->object_O;

@@ -84,7 +84,9 @@ struct ValidationInputs {
   double object_scale = 1.0;               // with object_path; a grasps.json's own object keeps its scale
   std::string object_units = "m";          // recorded with object_path
   std::string gripper;                     // bundled name or profile; "" = the file's (or parallel_jaw)
-  std::string collision = "acd";           // "acd": decomposition hulls; "hull": one convex hull
+  std::string collision = "acd";           // "acd": the planner's decomposition (16 pieces); "budget": hulls
+                                           // within the fidelity budget; "hull": one convex hull; else an OBJ
+                                           // of hulls made elsewhere (one object or group per hull)
   int max_grasps = -1;                     // first N eligible grasps (-1 = all)
   bool all_candidates = false;             // also grasps that failed the planner's geometric filters
   // Other planners' and datasets' grasps: the format ("" = from the extension and contents,

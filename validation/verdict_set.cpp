@@ -35,7 +35,7 @@ Expected<VerdictSetCase> BundledVerdictCase(const std::string& source_dir, const
   c.job.object.mesh_O = problem->object_O;  // the start is judged on the exact mesh
   c.job.object_O = problem->object_O;
   auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-  auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
+  auto shape = d ? MakeCollisionShape(*d, CollisionShapeParams::Legacy()) : MakeHullCollisionShape(problem->object_O);
   if (!shape) return shape.error();
   c.job.object.shape = *shape;
   for (const auto& g : plan.candidates)

@@ -42,6 +42,7 @@ struct MugSetup {
   std::shared_ptr<const GripperModel> gripper;
   SimObject object;
   Decomposition decomposition;  // for shapes with other piece caps
+  TriangleMesh object_O;        // the mesh, for the shape within the fidelity budget
   std::vector<GraspCandidate> grasps;  // geometric_ok candidates that close and hold
   std::string error;
 };
@@ -65,12 +66,13 @@ const MugSetup& Mug() {
       return s;
     }
     auto d = DecomposeConvex(problem->object_O, PlanLoopParams::DefaultLoopAcdParams());
-    auto shape = d ? MakeCollisionShape(*d) : MakeHullCollisionShape(problem->object_O);
+    auto shape = d ? MakeCollisionShape(*d, CollisionShapeParams::Legacy()) : MakeHullCollisionShape(problem->object_O);
     if (!shape) {
       s.error = shape.error().ToString();
       return s;
     }
     if (d) s.decomposition = *d;
+    s.object_O = problem->object_O;
     s.gripper = problem->gripper;
     s.object.name = "mug";
     s.object.shape = *shape;
@@ -115,7 +117,8 @@ double ReferenceLoopSeconds() {
 // restores, contact queries, verdicts, records), and the floor's trials/s is the timed rate times
 // that ratio. (The thread CPU clock is a system call here, 1.5-1.9 us: around every step it had
 // weighed ~3 % on the trials, more while the host was slow.)
-// Argument: the piece cap (0 = the default CollisionShapeParams); the grasps are the same.
+// Argument: the piece cap (0 = validate's default shape, -1 = the shape within the fidelity
+// budget); the grasps are the same.
 void BM_MugStandardTrial(benchmark::State& state) {
   const MugSetup& m = Mug();
   if (!m.error.empty() || m.grasps.empty()) {
@@ -123,8 +126,15 @@ void BM_MugStandardTrial(benchmark::State& state) {
     return;
   }
   SimObject object = m.object;
-  if (state.range(0) > 0 && !m.decomposition.leaves.empty()) {
-    CollisionShapeParams cp;
+  if (state.range(0) < 0) {  // the shape within the fidelity budget (MakeSimulationShape)
+    auto shape = MakeSimulationShape(m.object_O);
+    if (!shape) {
+      state.SkipWithError(shape.error().ToString().c_str());
+      return;
+    }
+    object.shape = *shape;
+  } else if (state.range(0) > 0 && !m.decomposition.leaves.empty()) {
+    CollisionShapeParams cp = CollisionShapeParams::Legacy();
     cp.max_pieces = static_cast<int>(state.range(0));
     auto shape = MakeCollisionShape(m.decomposition, cp);
     if (!shape) {
@@ -175,6 +185,11 @@ void BM_MugStandardTrial(benchmark::State& state) {
   state.counters["pieces"] = object.shape.pieces.size();
   state.counters["held_all"] = double(held_all) / trials;
   state.counters["reference_loop_ms"] = 1e3 * reference;
+  state.counters["volume_ratio"] = object.shape.volume_ratio;
+  state.counters["hausdorff_mm"] = 1e3 * object.shape.hausdorff;
+  std::printf("mug close+gravity6+shake: %.1f trials/s with %zu hulls, volume ratio %.3f, H %.2f mm (budget %.2f mm: %s)\n",
+              rate, object.shape.pieces.size(), object.shape.volume_ratio, 1e3 * object.shape.hausdorff,
+              1e3 * object.shape.budget_hausdorff, object.shape.budget_met ? "met" : "NOT met");
   std::printf("mug close+gravity6+shake: %.1f trials/s (%.0f steps/trial, %.0f us/step); bare Bullet floor "
               "%.1f trials/s (%.0f us/step inside stepSimulation); harness overhead %+.1f %% (%ld trials, %zu "
               "grasps; host reference loop %.0f ms)\n",
@@ -186,7 +201,7 @@ void BM_MugStandardTrial(benchmark::State& state) {
               object.shape.pieces.size(), GetSimContextInfo(**ctx).object_hull_vertices,
               100 * object.shape.added_volume_fraction, held_all, trials);
 }
-BENCHMARK(BM_MugStandardTrial)->Arg(0)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(48);
+BENCHMARK(BM_MugStandardTrial)->Arg(0)->Arg(8)->Arg(-1)->Unit(benchmark::kMillisecond)->Iterations(48);
 
 // Records without their timing field, for the determinism check across threads.
 std::string Canonical(TrialRecord r) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "planner/mesh.h"
 #include "planner/mesh_io.h"
@@ -338,6 +339,28 @@ TEST(AcdTest, BundledObjectsDecomposeIntoClosedPartsThatConserveVolume) {
     }
   }
   if (ran == 0) GTEST_SKIP() << "no bundled objects in assets/objects (made by graspcheck make-assets)";
+}
+
+// decompose --scale S writes parts in metres, already scaled: --evaluate with the same --scale
+// scores them against the scaled object without scaling them again (issue 13: IoU 0, H 63 %).
+TEST(AcdTest, EvaluateScoresADecompositionMadeWithScale) {
+  const std::string path = std::string(GRASPCHECK_SOURCE_DIR) + "/assets/objects/mug.obj";
+  if (!LoadMesh(path)) GTEST_SKIP() << "bundled mug absent";
+  char dir[] = "/tmp/acd_scaleXXXXXX";
+  ASSERT_NE(mkdtemp(dir), nullptr);
+  const std::string out = std::string(dir) + "/out";
+  const testing::CliRun made = testing::RunGraspcheck("decompose " + path + " --scale 2 --out " + out);
+  ASSERT_EQ(made.code, 0) << made.out;
+  const testing::CliRun scored = testing::RunGraspcheck("decompose --evaluate " + path + " " + out + "/component_*_hull.obj --scale 2 --json");
+  ASSERT_EQ(scored.code, 0) << scored.out;
+  const auto j = nlohmann::json::parse(scored.out.substr(scored.out.find('{')));
+  EXPECT_GT(j.at("iou").get<double>(), 0.97) << scored.out;
+  // Within the budget distance of the scaled mug (1 mm or 0.5 % of its 2x diagonal), sampled.
+  EXPECT_LT(j.at("protrude_mm").get<double>(), 2.0) << scored.out;
+  // And the object really was scaled: twice the bundled mug's diagonal, 8x its volume.
+  auto mug = LoadMesh(path);
+  EXPECT_NEAR(j.at("object_volume").get<double>(), 8 * MeshVolume(mug->mesh), 0.02 * 8 * MeshVolume(mug->mesh));
+  EXPECT_EQ(std::system(("rm -rf " + std::string(dir)).c_str()), 0);
 }
 
 }  // namespace

@@ -18,12 +18,15 @@ namespace {
 
 constexpr const char* kAbout =
     "graspcheck decompose MESH -o DIR, or graspcheck decompose --evaluate MESH PARTS.obj...\n"
-    "Approximate convex decomposition (Lien & Amato, as in the seed paper): cuts the notch of highest\n"
-    "concavity by the plane of smallest cut surface until every component's concavity <= lambda (m;\n"
-    "--lambda-rel is a fraction of the bbox diagonal; the larger applies; default lambda-rel 0.01).\n"
+    "Approximate convex decomposition (Lien & Amato, as in the seed paper). With no concavity flag it\n"
+    "decomposes within the fidelity budget the simulator uses: every hull within max(1 mm, 0.5 % of the\n"
+    "diagonal) of the surface and the hulls' volume within 1.10 x the mesh's; it picks its cut family\n"
+    "itself. With --lambda / --lambda-rel (fraction of the bbox diagonal) or any other cut flag it cuts the\n"
+    "notch of highest concavity until every component's concavity <= lambda (lambda-rel 0.01 by default).\n"
     "Writes DIR/decomposition.json, DIR/component_NNN.obj and DIR/component_NNN_hull.obj.\n"
-    "Thin-walled shells (a glass): --family axes --criterion lookahead --lookahead 16 cuts them into staves.\n"
-    "--evaluate scores convex parts against MESH: parts, Hausdorff H (mm, % of diagonal), IoU, time.";
+    "--evaluate scores convex parts against MESH: parts, Hausdorff H (mm, % of diagonal), IoU, time.\n"
+    "Parts from another tool (one OBJ object or group per hull) take MESH's --units/--scale; parts written\n"
+    "by decompose are already in metres and are not scaled again.";
 
 // What the command line gives; the ACD and evaluation parameters are filled in place.
 struct DecomposeArgs {
@@ -66,11 +69,13 @@ int RunEvaluate(const DecomposeArgs& args) {
   std::vector<TriangleMesh> hulls;
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t i = 1; i < pos.size(); ++i) {
-    // Parts are in the object's units: the same scale.
-    auto part = Load(pos[i], args);
+    // Parts written by `decompose` are in metres with any --scale applied already; other tools'
+    // parts are in the object file's units and get the object's scale.
+    double scale = 1.0;
+    if (!IsDecompositionPart(pos[i])) scale = (args.units.empty() ? 1.0 : *UnitScale(args.units)) * args.scale;
+    auto part = ReadHullsObj(pos[i], scale);  // one OBJ object or group per hull
     if (!part) return Fail(ExitCodeFor(part.error().code), pos[i] + ": " + part.error().ToString());
-    // A file may hold several hulls (one OBJ with many objects): split into connected pieces.
-    for (auto& c : ConnectedComponents(part->mesh)) hulls.push_back(std::move(c));
+    for (auto& c : *part) hulls.push_back(std::move(c));
   }
   auto score = EvaluateDecomposition(object->mesh, hulls, args.eval);
   if (!score) return Fail(score.error());
@@ -120,6 +125,11 @@ int RunDecompose(const std::vector<std::string>& argv) {
     return Fail(kExitUsage, "too_many_arguments: decompose needs exactly one MESH (or --evaluate MESH PARTS...)");
   if (a.out.empty()) return Fail(kExitUsage, "missing_argument: decompose needs --out DIR");
   if (p.Given("--lambda") && !p.Given("--lambda-rel")) params.lambda_rel = 0.0;
+  // No concavity setting given: the fidelity budget decides the parts (the simulator's shape).
+  bool budget = true;
+  for (const char* flag : {"--lambda", "--lambda-rel", "--max-parts", "--measure", "--criterion", "--concavity", "--family",
+                           "--lookahead", "--planes", "--min-part-share"})
+    if (p.Given(flag)) budget = false;
   // --concavity midpoint|shortest-path (the names) or --measure (all of them).
   std::string measure = a.measure.empty() ? ConcavityMeasureName(params.measure) : a.measure;
   if (!a.concavity.empty()) {
@@ -146,7 +156,7 @@ int RunDecompose(const std::vector<std::string>& argv) {
   auto loaded = Load(path, args);
   if (!loaded) return Fail(ExitCodeFor(loaded.error().code), path + ": " + loaded.error().ToString());
   for (const auto& w : loaded->report.warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
-  auto d = DecomposeConvex(loaded->mesh, params);
+  auto d = budget ? DecomposeWithinBudget(loaded->mesh) : DecomposeConvex(loaded->mesh, params);
   if (!d) return Fail(ExitCodeFor(d.error().code), path + ": " + d.error().ToString());
   const std::string& out = a.out;
   if (auto st = WriteDecomposition(*d, out, path, HashMesh(loaded->mesh)); !st) return Fail(kExitIoError, st.error().ToString());
@@ -155,6 +165,11 @@ int RunDecompose(const std::vector<std::string>& argv) {
   std::printf("decompose: %s -> %zu components in %d iterations, %.4f s (lambda %.3g mm, max concavity %.3g mm%s); wrote %s\n",
               path.c_str(), d->leaves.size(), static_cast<int>(d->iterations.size()), d->seconds, d->lambda_used * 1e3,
               worst * 1e3, d->converged ? "" : ", NOT converged (max-parts or no valid cut)", out.c_str());
+  if (budget) {
+    std::printf("budget: %s cuts; hull excursion %.3g mm (budget %.3g mm), hulls' volume %.3f x the mesh (budget %.2f): %s\n",
+                d->strategy.c_str(), d->max_excursion * 1e3, d->budget_hausdorff * 1e3, d->hull_volume_sum / d->object_volume,
+                FidelityBudget{}.volume_ratio, d->budget_met ? "met" : "NOT met");
+  }
   for (const auto& w : d->warnings) std::fprintf(stderr, "graspcheck: warning: %s\n", w.c_str());
   if (a.score) {
     std::vector<TriangleMesh> hulls;

@@ -81,7 +81,10 @@ int RunValidate(const std::vector<std::string>& argv) {
                                   "graspcheck (the JSON/CSV above) [default: from the extension and contents]", "FMT");
   p.Text("--frame", &in.frame, "the frame the file's poses are in: palm, acronym or graspnet [default: the format's]",
          "FRAME");
-  p.Text("--collision", &in.collision, "object collision shape: acd (decomposition hulls) or hull", "acd|hull");
+  p.Text("--collision", &in.collision,
+         "object collision shape: acd (the planner's decomposition, 16 pieces), budget (hulls within the fidelity "
+         "budget, docs/acd.md), hull (one convex hull), or an OBJ of hulls made elsewhere (V-HACD, CoACD: one "
+         "object or group per hull, in the object's units)", "acd|budget|hull|HULLS.obj");
   p.Real("--time-step", settings::kTimeStep, &params.world.time_step);
   p.Int("--iterations,--solver-iterations", settings::kSolverIterations, &params.world.solver_iterations);
   p.Real("--density", settings::kDensity, &params.material.density);
