@@ -42,7 +42,7 @@ constexpr double kSamePlaneNormal2 = 1e-18;
 // Hull excursions are measured within this fraction (they rank leaves; the budget decision is
 // made with the absolute tolerance).
 constexpr double kExcursionRelTol = 0.05;
-// A mesh without notches whose hull exceeds its volume by at most this fraction is convex.
+// A leaf whose hull adds at most this fraction of the object's volume is not split for volume.
 constexpr double kConvexVolumeRel = 1e-6;
 // A part thinner than this fraction of the object's diagonal (volume over cap area) is a sliver.
 constexpr double kSliverThickness = 0.05;
@@ -843,24 +843,9 @@ Expected<Decomposition> BeginDecomposition(const TriangleMesh& mesh_O, const Acd
   AcdNode root;
   root.mesh_O = mesh_O;
   root.volume = volume;
-  // A convex mesh (no notch, and its hull encloses no more than it does) is its own single part:
-  // no analysis of pockets and bridges (a 1M-triangle sphere returns in about a second).
-  bool convex = false;
-  if (FindNotches(mesh_O, params.notch_angle_deg).empty()) {
-    auto hull = acd_internal::QhullHull(mesh_O.vertices);
-    if (hull && MeshVolume(*hull) <= volume * (1 + kConvexVolumeRel)) {
-      root.hull_O = std::move(*hull);
-      root.hull_volume = MeshVolume(root.hull_O);
-      root.concavity = 0;
-      root.excursion = 0;
-      convex = true;
-    }
-  }
-  if (!convex) {
-    auto an = Analyze(root.mesh_O, params, PocketTolerance(params, d.lambda_used, d.diagonal), d.lambda_used);
-    if (!an) return an.error();
-    FillNode(&root, std::move(*an), params.notches_tried);
-  }
+  auto an = Analyze(root.mesh_O, params, PocketTolerance(params, d.lambda_used, d.diagonal), d.lambda_used);
+  if (!an) return an.error();
+  FillNode(&root, std::move(*an), params.notches_tried);
   d.nodes.push_back(std::move(root));
   d.leaves = {0};
   d.converged = d.nodes[0].concavity <= d.lambda_used;

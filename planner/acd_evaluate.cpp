@@ -1,6 +1,7 @@
 #include "planner/acd_evaluate.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -122,7 +123,9 @@ class TriangleBvh {
   }
   // Distance from p to the nearest triangle. With `floor`, the search stops as soon as a triangle
   // within floor is found and returns that (<= floor) distance: exact whenever the result > floor.
-  double Distance(const Vec3& p, double floor = -1) const {
+  // `nearest` (optional) gets the triangle the returned distance is to.
+  double Distance(const Vec3& p, double floor = -1, int* nearest = nullptr) const {
+    if (nearest) *nearest = -1;
     if (nodes_.empty()) return std::numeric_limits<double>::infinity();
     double best = std::numeric_limits<double>::infinity();
     const double floor_sq = floor > 0 ? floor * floor : -1;
@@ -135,7 +138,11 @@ class TriangleBvh {
       if (n.count > 0) {
         for (int i = n.first; i < n.first + n.count; ++i) {
           const auto& t = tris_[order_[i]];
-          best = std::min(best, PointTriangleDistanceSq(p, t[0], t[1], t[2]));
+          const double dsq = PointTriangleDistanceSq(p, t[0], t[1], t[2]);
+          if (dsq < best) {
+            best = dsq;
+            if (nearest) *nearest = order_[i];
+          }
         }
         if (best <= floor_sq) return std::sqrt(best);
       } else {
@@ -148,7 +155,61 @@ class TriangleBvh {
     return std::sqrt(best);
   }
 
+  // Distance from p to triangle `tri` (an index into the soup).
+  double DistanceTo(const Vec3& p, int tri) const {
+    const auto& t = tris_[tri];
+    return std::sqrt(PointTriangleDistanceSq(p, t[0], t[1], t[2]));
+  }
+
+  // Whether p is inside the closed surface: the parity of a ray's crossings, by the majority of
+  // three rays in unrelated directions (a ray through an edge or a vertex may count it twice).
+  bool Inside(const Vec3& p) const {
+    static const Vec3 kDirs[3] = {Vec3(0.5773, 0.5774, 0.5775).normalized(), Vec3(-0.8165, 0.4083, 0.4082).normalized(),
+                                  Vec3(0.1237, -0.7071, 0.6962).normalized()};
+    int odd = 0;
+    for (const Vec3& dir : kDirs) odd += Crossings(p, dir) % 2;
+    return odd >= 2;
+  }
+
  private:
+  // Triangles the ray p + t dir (t > 0) crosses.
+  int Crossings(const Vec3& p, const Vec3& dir) const {
+    if (nodes_.empty()) return 0;
+    const Vec3 inv(1.0 / dir.x(), 1.0 / dir.y(), 1.0 / dir.z());
+    int count = 0;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes_[stack[--top]];
+      // Slab test of the ray against the node's box.
+      const Vec3 t0 = (n.box.min - p).cwiseProduct(inv), t1 = (n.box.max - p).cwiseProduct(inv);
+      const double tmin = t0.cwiseMin(t1).maxCoeff(), tmax = t0.cwiseMax(t1).minCoeff();
+      if (tmax < std::max(tmin, 0.0)) continue;
+      if (n.count > 0) {
+        for (int i = n.first; i < n.first + n.count; ++i) count += RayHits(p, dir, tris_[order_[i]]);
+      } else if (top + 2 <= 128) {
+        stack[top++] = n.left;
+        stack[top++] = n.right;
+      }
+    }
+    return count;
+  }
+  // Moller-Trumbore: does the ray p + t dir (t > 0) cross the triangle?
+  static int RayHits(const Vec3& p, const Vec3& dir, const std::array<Vec3, 3>& t) {
+    const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    const Vec3 q = dir.cross(e2);
+    const double det = e1.dot(q);
+    if (det == 0) return 0;
+    const Vec3 s = p - t[0];
+    const double u = s.dot(q) / det;
+    if (u < 0 || u > 1) return 0;
+    const Vec3 r = s.cross(e1);
+    const double v = dir.dot(r) / det;
+    if (v < 0 || u + v > 1) return 0;
+    return e2.dot(r) / det > 0 ? 1 : 0;
+  }
+
   struct Node { Aabb box; int left = -1, right = -1, first = 0, count = 0; };
   static double BoxDistSq(const Aabb& b, const Vec3& p) {
     return (b.min - p).cwiseMax(p - b.max).cwiseMax(0.0).squaredNorm();
@@ -324,6 +385,10 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
                                       double rel_tol) {
   if (hulls_in.empty() || surface.triangles.empty()) return {};
   const TriangleBvh bvh(Soup(surface));
+  // A closed surface bounds a solid: the distance is signed (negative inside), and the figure is
+  // its positive part (the union strays from the object only outside it). The signed distance is
+  // 1-Lipschitz as well, so seams where hulls meet inside the object are dismissed at once.
+  const bool solid = AnalyzeTopology(surface).closed();
   // The hulls as plane sets, for "inside another hull" (only needed with several hulls).
   std::vector<Convex> others;
   if (hulls_in.size() > 1) {
@@ -354,8 +419,11 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
     }
     return -1;
   };
-  struct Tri { Vec3 v[3]; double d[3]; int in[3]; };
+  // d: signed distance to the solid (exact beyond the search's `early`, else an upper bound);
+  // in: the hull that covers the point, or -1; near: a surface triangle no farther than |d|.
+  struct Tri { Vec3 v[3]; double d[3]; int in[3]; int near[3]; };
   double best = 0;
+  auto threshold = [&] { return std::max(best * (1 + rel_tol) + tol, floor); };
   std::vector<Tri> stack;
   const int e[3][2] = {{0, 1}, {1, 2}, {2, 0}};
   for (size_t k = 0; k < hulls_in.size(); ++k) {
@@ -375,8 +443,9 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
         // A point nearer than the pruning threshold cannot raise the result: the search may stop
         // at any triangle within it (the value is then an upper bound, still sound for pruning).
         // Half the threshold leaves the Lipschitz bound room to prune (edge / sqrt(3) <= the rest).
-        const double early = 0.5 * std::max(best * (1 + rel_tol) + tol, floor);
-        t->d[i] = bvh.Distance(t->v[i], early);
+        const double early = 0.5 * threshold();
+        t->d[i] = bvh.Distance(t->v[i], early, &t->near[i]);
+        if (solid && t->d[i] > early && bvh.Inside(t->v[i])) t->d[i] = -t->d[i];
         t->in[i] = others.empty() ? -1 : cover(t->v[i], n, k);
         if (t->in[i] < 0 && t->d[i] > early) best = std::max(best, t->d[i]);  // exact above `early`
       };
@@ -397,10 +466,22 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
             continue;
           }
         }
+        // Bounds on the distance over the triangle, all sound for its uncovered points:
+        // Lipschitz from the vertices (the farthest point is within edge / sqrt(3) of a vertex,
+        // and within `edge` of every vertex), and the distance to one surface triangle, which is
+        // convex and so largest at a vertex.
         const double edge = std::sqrt(std::max({(c.v[0] - c.v[1]).squaredNorm(), (c.v[1] - c.v[2]).squaredNorm(),
                                                 (c.v[2] - c.v[0]).squaredNorm()}));
-        const double upper = std::max({c.d[0], c.d[1], c.d[2]}) + edge / std::sqrt(3.0);
-        if (upper <= std::max(best * (1 + rel_tol) + tol, floor)) continue;
+        double upper = std::min(std::max({c.d[0], c.d[1], c.d[2]}) + edge / std::sqrt(3.0),
+                                std::min({c.d[0], c.d[1], c.d[2]}) + edge);
+        const double limit = threshold();
+        for (int j = 0; j < 3 && upper > limit; ++j) {
+          if (c.near[j] < 0 || (j > 0 && c.near[j] == c.near[0]) || (j > 1 && c.near[j] == c.near[1])) continue;
+          double m = 0;
+          for (int i = 0; i < 3 && m < upper; ++i) m = std::max(m, bvh.DistanceTo(c.v[i], c.near[j]));
+          upper = std::min(upper, m);
+        }
+        if (upper <= limit) continue;
         if (edge < 1e-9 * diag) continue;  // below any resolution that matters
         Tri m;  // edge midpoints m01, m12, m20
         for (int i = 0; i < 3; ++i) {
@@ -416,6 +497,7 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
             s.v[i] = from.v[idx[i]];
             s.d[i] = from.d[idx[i]];
             s.in[i] = from.in[idx[i]];
+            s.near[i] = from.near[idx[i]];
           }
           stack.push_back(s);
         };
@@ -426,7 +508,7 @@ DistanceBounds UnionToSurfaceDistance(const std::vector<TriangleMesh>& hulls_in,
       }
     }
   }
-  return {best, std::max(best * (1 + rel_tol) + tol, floor)};
+  return {best, threshold()};
 }
 }  // namespace acd_internal
 

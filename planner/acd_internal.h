@@ -25,9 +25,12 @@ bool TriangulateCap(const std::vector<Eigen::Vector2d>& points_2d,
 // Largest distance from any of the points to the mesh surface (a BVH over its triangles), m.
 double MaxDistanceToSurface(const std::vector<Eigen::Vector3d>& points, const TriangleMesh& mesh, int* argmax = nullptr);
 
-// The largest distance from the boundary of the union of convex hulls to `surface`, by branch and
-// bound over the hulls' facets (distance is 1-Lipschitz: a facet whose vertex distances plus
-// longest edge / sqrt(3) stay below the best found cannot hold a farther point). A facet part
+// The largest distance from the boundary of the union of convex hulls to `surface` (when the
+// surface is closed: to the solid it bounds, 0 inside it, so the figure is how far the union
+// strays outside the object), by branch and bound over the hulls' facets. Distance is
+// 1-Lipschitz and, to one surface triangle, convex: a facet part whose bound from its vertices
+// (farthest + longest edge / sqrt(3), nearest + longest edge, or the largest vertex distance to
+// one surface triangle) stays below the best found cannot hold a farther point. A facet part
 // inside another hull is not on the union's boundary and is skipped. facets[k]: which facets of
 // hulls[k] to test (a null pointer = all). Facets whose bound is within
 // max(best * (1 + rel_tol) + tol, floor) are not refined: the true distance lies in

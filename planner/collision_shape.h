@@ -42,7 +42,8 @@ struct CollisionShape {
   double added_volume_fraction = 0;
   // How faithful the shape is (issue 13): recorded with every trial.
   double volume_ratio = 0;          // volume of the union of pieces / mesh volume; 0 for an open mesh
-  double hausdorff = 0;             // m, one-sided: farthest point of the union's boundary from the mesh surface
+  double hausdorff = 0;             // m, one-sided: farthest point of the union's boundary from the mesh (from
+                                    // the solid when the mesh is closed: how far the union strays outside it)
   double budget_hausdorff = 0;      // m, the budget's distance for this object
   double budget_volume_ratio = 0;   // the budget's volume ratio (0 = not applicable: open mesh)
   bool budget_met = false;

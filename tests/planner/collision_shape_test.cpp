@@ -8,6 +8,7 @@
 
 #include "planner/acd.h"
 #include "planner/acd_evaluate.h"
+#include "planner/acd_internal.h"
 #include "planner/decomposition_io.h"
 #include "planner/file_io.h"
 #include "planner/mesh_io.h"
@@ -189,6 +190,49 @@ double FloorBelow(const TriangleMesh& m, double x, double y, double z_from) {
   return lo;
 }
 
+// The union-to-mesh distance on boxes, where it is known exactly. Box(a, b, c) spans [0, a] x
+// [0, b] x [0, c].
+constexpr double kDistanceTol = 1e-5;  // m, the search's own tolerance in these tests
+
+TEST(UnionDistanceTest, AHullThatOvershootsByThreeMillimetresStraysThreeMillimetres) {
+  const TriangleMesh box = Box(0.1, 0.05, 0.05);
+  const TriangleMesh longer = Box(0.103, 0.05, 0.05);
+  const auto d = acd_internal::UnionToSurfaceDistance({longer}, nullptr, box, kDistanceTol);
+  EXPECT_NEAR(d.lower, 0.003, 1e-9);
+  EXPECT_GE(d.upper, 0.003);
+  EXPECT_LE(d.upper, 0.003 + 2 * kDistanceTol);
+}
+
+TEST(UnionDistanceTest, SeamsInsideTheObjectDoNotCount) {
+  // Two overlapping halves and two touching halves: either union is the box itself; the cut faces
+  // lie inside the box (up to 5 cm from its surface) and inside the other hull.
+  const TriangleMesh box = Box(0.1, 0.05, 0.05);
+  const TriangleMesh left = Box(0.06, 0.05, 0.05);
+  const TriangleMesh right = TransformMesh(Box(0.06, 0.05, 0.05), Eigen::Isometry3d(Eigen::Translation3d(0.04, 0, 0)));
+  const auto overlap = acd_internal::UnionToSurfaceDistance({left, right}, nullptr, box, kDistanceTol);
+  EXPECT_LE(overlap.upper, kDistanceTol);
+  const TriangleMesh half = Box(0.05, 0.05, 0.05);
+  const TriangleMesh other = TransformMesh(half, Eigen::Isometry3d(Eigen::Translation3d(0.05, 0, 0)));
+  const auto touching = acd_internal::UnionToSurfaceDistance({half, other}, nullptr, box, kDistanceTol);
+  EXPECT_LE(touching.upper, kDistanceTol);
+}
+
+TEST(UnionDistanceTest, AHullInsideAClosedMeshDoesNotStray) {
+  // A closed mesh bounds a solid: a hull 5 mm inside it strays nowhere (what it misses is the
+  // other side of the Hausdorff distance, EvaluateDecomposition's `missed`). An open mesh bounds
+  // nothing: the hull's face under the missing one is 5 cm from the four side walls at its centre.
+  const TriangleMesh box = Box(0.1, 0.1, 0.1);
+  const TriangleMesh inner = TransformMesh(Box(0.09, 0.09, 0.09), Eigen::Isometry3d(Eigen::Translation3d(0.005, 0.005, 0.005)));
+  EXPECT_LE(acd_internal::UnionToSurfaceDistance({inner}, nullptr, box, kDistanceTol).upper, kDistanceTol);
+  TriangleMesh open = box;
+  open.triangles.pop_back();
+  open.triangles.pop_back();  // one face of the box gone
+  ASSERT_GT(AnalyzeTopology(open).boundary_edges, 0u);
+  const auto d = acd_internal::UnionToSurfaceDistance({inner}, nullptr, open, kDistanceTol);
+  EXPECT_NEAR(d.lower, 0.05, 1e-9);
+  EXPECT_LE(d.upper, 0.05 + 2 * kDistanceTol);
+}
+
 TEST(FidelityBudgetTest, BundledMugKeepsItsHandleLoopAndItsOpeningOpen) {
   auto loaded = LoadMesh(Source("assets/objects/mug.obj"));
   if (!loaded) GTEST_SKIP() << "bundled mug absent";
@@ -311,7 +355,7 @@ TEST(FidelityBudgetTest, HullsFromAnotherToolAreReadOnePerObject) {
   ASSERT_TRUE(hulls.ok()) << hulls.error().ToString();
   ASSERT_EQ(hulls->size(), 2u);
   EXPECT_NEAR(MeshVolume((*hulls)[1]), 1e-6, 1e-12);
-  EXPECT_NEAR(ComputeAabb((*hulls)[1]).center().x(), 0.02, 1e-9);
+  EXPECT_NEAR(ComputeAabb((*hulls)[1]).center().x(), 0.025, 1e-9);  // Box spans [0, 1]: centre 2.5 cm
   // Scored against the object they were made for (the two boxes as one mesh): exact.
   TriangleMesh object = (*hulls)[0];
   const int off = static_cast<int>(object.vertices.size());
@@ -340,3 +384,4 @@ TEST(FidelityBudgetTest, VhacdDuckFromTheCorpusIsScored) {
 
 }  // namespace
 }  // namespace graspcheck
+

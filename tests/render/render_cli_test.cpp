@@ -43,9 +43,11 @@ TEST(RenderCli, DecompositionFromAMeshAndGripper) {
                      " --width 200 --height 150 --supersample 1 --view front");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("components"), std::string::npos);
-  // The same decomposition as `decompose` with its defaults (one table: planner/settings.h): the
-  // same concavity limit ("lambda 0.00131 m" against "lambda 1.31 mm"; 0.0026 m before).
-  const CliRun d = Graspcheck("decompose " + Asset("objects/u_bracket.obj") + " --out " + Out("dec_parts"));
+  // The same decomposition as `decompose` with its concavity defaults (one table:
+  // planner/settings.h): the same concavity limit ("lambda 0.00131 m" against "lambda 1.31 mm";
+  // 0.0026 m before). A concavity flag selects that mode: with none, decompose cuts within the
+  // simulator's fidelity budget instead (issue 13, docs/acd.md).
+  const CliRun d = Graspcheck("decompose " + Asset("objects/u_bracket.obj") + " --concavity midpoint --out " + Out("dec_parts"));
   ASSERT_EQ(d.code, 0) << d.out;
   const auto number_after = [](const std::string& text, const std::string& key) {
     const size_t at = text.find(key);
