@@ -100,6 +100,15 @@ Expected<RunResults> MergeResultFolders(const std::vector<std::string>& shard_di
     merged.timing.render_seconds += s.timing.render_seconds;
     merged.timing.report_seconds += s.timing.report_seconds;
     merged.timing.jobs = std::max(merged.timing.jobs, s.timing.jobs);
+    merged.timing.calibration_gate_seconds += s.timing.calibration_gate_seconds;
+    // The shards' calibration gates ran the same checks in the same world (the same figures): the
+    // merged run keeps the first one's, its labels released only when every shard's were.
+    if (!s.calibration_gate.empty()) {
+      const bool released = s.calibration_gate.value("labels_released", true) &&
+                            merged.calibration_gate.value("labels_released", true);
+      if (merged.calibration_gate.empty()) merged.calibration_gate = s.calibration_gate;
+      merged.calibration_gate["labels_released"] = released;
+    }
   }
   // Trials of units that never finished are dropped: the shard was not complete.
   merged.trials.erase(std::remove_if(merged.trials.begin(), merged.trials.end(),
@@ -129,6 +138,10 @@ Expected<RunResults> MergeResultFolders(const std::vector<std::string>& shard_di
         !s)
       return s.error();
   if (auto s = WriteTrials((fs::path(out_dir) / "trials.jsonl").string(), merged.trials); !s) return s.error();
+  if (!merged.calibration_gate.empty())
+    if (auto s = WriteFileAtomic((fs::path(out_dir) / kCalibrationGateFile).string(), merged.calibration_gate.dump(2) + "\n");
+        !s)
+      return s.error();
   nlohmann::json timing = ToJson(merged.timing);
   timing["shards"] = count;
   if (auto s = WriteFileAtomic((fs::path(out_dir) / "timing.json").string(), timing.dump(2) + "\n"); !s) return s.error();
